@@ -1,0 +1,17 @@
+import { defineConfig } from 'vitest/config';
+
+// Relative asset URLs (`base: './'`) so that dist/ works from any sub-path of a static host.
+export default defineConfig({
+  base: './',
+  build: {
+    target: 'es2022',
+    outDir: 'dist',
+    assetsInlineLimit: 0,
+    chunkSizeWarningLimit: 800,
+  },
+  test: {
+    include: ['tests/**/*.test.ts'],
+    exclude: ['tests/e2e/**', 'node_modules/**'],
+    environment: 'node',
+  },
+});
