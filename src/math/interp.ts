@@ -1,0 +1,144 @@
+/**
+ * Interpolation between rotations (§4.2 of Turner 2017): slerp, lerp, nlerp and the paper's two
+ * literal slerp formulas (Eq 5 and Eq 6).
+ */
+import type { Quat } from './types';
+import { inverse, multiply, pow } from './quat';
+
+/**
+ * The arc `Ω ∈ [0, π]` between `a` and `b` on the unit 3-sphere with `sin Ω`, computed as
+ * `Ω = atan2(|a - b| |a + b| / 2, a · b)`. Unlike `acos(a · b)` it is accurate to the last bit when
+ * `Ω` is tiny (acos loses half the digits there, the source of three.js's 1e-6 rad error).
+ */
+function arc(
+  aw: number,
+  ax: number,
+  ay: number,
+  az: number,
+  bw: number,
+  bx: number,
+  by: number,
+  bz: number,
+): number {
+  const mw = aw - bw,
+    mx = ax - bx,
+    my = ay - by,
+    mz = az - bz;
+  const pw = aw + bw,
+    px = ax + bx,
+    py = ay + by,
+    pz = az + bz;
+  const dm = mw * mw + mx * mx + my * my + mz * mz;
+  const dp = pw * pw + px * px + py * py + pz * pz;
+  return 2 * Math.atan2(Math.sqrt(dm), Math.sqrt(dp));
+}
+
+/** `(sin((1-t)Ω) a + sin(tΩ) b) / sin Ω`, with the `Ω → 0` limit `(1-t) a + t b`. */
+function sphericalBlend(
+  aw: number,
+  ax: number,
+  ay: number,
+  az: number,
+  bw: number,
+  bx: number,
+  by: number,
+  bz: number,
+  t: number,
+  omega: number,
+): Quat {
+  const s = Math.sin(omega);
+  let ka: number, kb: number;
+  if (s === 0) {
+    ka = 1 - t;
+    kb = t;
+  } else {
+    ka = Math.sin((1 - t) * omega) / s;
+    kb = Math.sin(t * omega) / s;
+  }
+  return { w: ka * aw + kb * bw, x: ka * ax + kb * bx, y: ka * ay + kb * by, z: ka * az + kb * bz };
+}
+
+/**
+ * Spherical linear interpolation along the **shortest** arc between the rotations `a` and `b`
+ * (unit quaternions), at constant angular speed; `t ∈ [0, 1]` (other `t` extrapolate).
+ * If `a · b < 0`, `b` is replaced by `-b` (the same rotation) first. `slerp(a, b, 0)` is exactly `a`
+ * and `slerp(a, b, 1)` is exactly `±b`. Accurate for tiny arcs (the rotation angle of
+ * `slerp(identity, rotZ(θ), t)` is `tθ` to ~1e-16 for θ down to 1e-9 and below) and never NaN,
+ * including `b = ±a`.
+ */
+export function slerp(a: Quat, b: Quat, t: number): Quat {
+  let bw = b.w,
+    bx = b.x,
+    by = b.y,
+    bz = b.z;
+  if (a.w * bw + a.x * bx + a.y * by + a.z * bz < 0) {
+    bw = -bw;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
+  }
+  if (t === 0) return a;
+  if (t === 1) return { w: bw, x: bx, y: by, z: bz };
+  const omega = arc(a.w, a.x, a.y, a.z, bw, bx, by, bz);
+  return sphericalBlend(a.w, a.x, a.y, a.z, bw, bx, by, bz, t, omega);
+}
+
+/**
+ * The paper's Eq 5 (Shoemake's formula), literally: `sin((1-t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b` with
+ * `cos Ω = a · b`. There is **no** sign flip, so when `a · b < 0` it takes the **long** arc (the
+ * lesson shows this). `Ω` is computed stably, and as `Ω → 0` it tends to the linear limit with no
+ * NaN. At `b = -a` (Ω = π) every great circle joins them; it follows the one through `i a`, the same
+ * path as {@link slerpPower}.
+ */
+export function slerpShoemake(a: Quat, b: Quat, t: number): Quat {
+  const omega = arc(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
+  if (omega === Math.PI) {
+    // Antipodal: a cos(tπ) + (i a) sin(tπ), where i a = (-x, w, -z, y) is a unit quaternion ⟂ a.
+    const c = Math.cos(t * Math.PI);
+    const s = Math.sin(t * Math.PI);
+    return {
+      w: c * a.w - s * a.x,
+      x: c * a.x + s * a.w,
+      y: c * a.y - s * a.z,
+      z: c * a.z + s * a.y,
+    };
+  }
+  return sphericalBlend(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, omega);
+}
+
+/**
+ * The paper's Eq 6, literally: `(b a⁻¹)^t a`, with the principal power (see `pow`). No sign flip:
+ * when `a · b < 0` the relative rotation `b a⁻¹` has a negative scalar part and this takes the
+ * **long** arc, exactly like {@link slerpShoemake}. Stable for `Ω → 0`; at `b = -a` it follows the
+ * path through `i a`.
+ */
+export function slerpPower(a: Quat, b: Quat, t: number): Quat {
+  return multiply(pow(multiply(b, inverse(a)), t), a);
+}
+
+/**
+ * Raw linear interpolation `(1 - t) a + t b`, componentwise, **not** normalised and with no sign
+ * flip (the paper's "lerp"; its result leaves the unit sphere). Exact at `t = 0` and `t = 1`.
+ */
+export function lerp(a: Quat, b: Quat, t: number): Quat {
+  const s = 1 - t;
+  return { w: s * a.w + t * b.w, x: s * a.x + t * b.x, y: s * a.y + t * b.y, z: s * a.z + t * b.z };
+}
+
+/**
+ * Normalised linear interpolation: `lerp` then normalise, along the **shortest** arc (like
+ * {@link slerp}, `b` is flipped to `-b` when `a · b < 0`), so it follows slerp's path but not at
+ * constant speed. Never NaN: for the degenerate midpoint of `a` and `-a` it cannot occur after the
+ * flip, and a zero blend falls back to `a`.
+ */
+export function nlerp(a: Quat, b: Quat, t: number): Quat {
+  const k = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z < 0 ? -t : t;
+  const s = 1 - t;
+  const w = s * a.w + k * b.w;
+  const x = s * a.x + k * b.x;
+  const y = s * a.y + k * b.y;
+  const z = s * a.z + k * b.z;
+  const n = Math.sqrt(w * w + x * x + y * y + z * z);
+  if (!(n > 0)) return a;
+  return { w: w / n, x: x / n, y: y / n, z: z / n };
+}

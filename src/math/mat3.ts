@@ -1,0 +1,235 @@
+/**
+ * Rotation matrices (§3 of Turner 2017): 3×3, row-major, active (`v' = R v`).
+ */
+import type { Mat3, Quat, Vec3 } from './types';
+
+/**
+ * The rotation matrix of `q`, row-major and active, so that `R v = q v q*` for unit `q`. A non-unit
+ * `q` is treated as the rotation `q / |q|` (the matrix is always orthogonal).
+ * @throws RangeError for the zero quaternion.
+ */
+export function toMatrix(q: Quat): Mat3 {
+  let w = q.w;
+  let x = q.x;
+  let y = q.y;
+  let z = q.z;
+  let n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 > 1e-290 && n2 < 1e290)) {
+    const m = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
+    if (m === 0 || !Number.isFinite(m)) {
+      throw new RangeError(
+        'toMatrix: the quaternion must be non-zero and finite to describe a rotation; pass e.g. 1 + 0i + 0j + 0k.',
+      );
+    }
+    w /= m;
+    x /= m;
+    y /= m;
+    z /= m;
+    n2 = w * w + x * x + y * y + z * z;
+  }
+  const s = 2 / n2;
+  const xs = x * s;
+  const ys = y * s;
+  const zs = z * s;
+  const wx = w * xs;
+  const wy = w * ys;
+  const wz = w * zs;
+  const xx = x * xs;
+  const xy = x * ys;
+  const xz = x * zs;
+  const yy = y * ys;
+  const yz = y * zs;
+  const zz = z * zs;
+  return [
+    1 - (yy + zz),
+    xy - wz,
+    xz + wy,
+    xy + wz,
+    1 - (xx + zz),
+    yz - wx,
+    xz - wy,
+    yz + wx,
+    1 - (xx + yy),
+  ];
+}
+
+/** `m v` for a row-major 3×3 matrix. */
+export function applyMatrix(m: Mat3, v: Vec3): Vec3 {
+  return {
+    x: m[0] * v.x + m[1] * v.y + m[2] * v.z,
+    y: m[3] * v.x + m[4] * v.y + m[5] * v.z,
+    z: m[6] * v.x + m[7] * v.y + m[8] * v.z,
+  };
+}
+
+/** The matrix product `a b` (apply `b` first). */
+export function multiplyMatrices(a: Mat3, b: Mat3): Mat3 {
+  const r: number[] = [];
+  for (let i = 0; i < 3; i++) {
+    for (let j = 0; j < 3; j++) {
+      r.push(a[3 * i]! * b[j]! + a[3 * i + 1]! * b[3 + j]! + a[3 * i + 2]! * b[6 + j]!);
+    }
+  }
+  return r as unknown as Mat3;
+}
+
+/** The transpose (for a rotation, its inverse). */
+export function transpose(m: Mat3): Mat3 {
+  return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
+}
+
+/** The determinant. */
+export function determinant(m: ArrayLike<number>): number {
+  const a = m[0]!,
+    b = m[1]!,
+    c = m[2]!,
+    d = m[3]!,
+    e = m[4]!,
+    f = m[5]!,
+    g = m[6]!,
+    h = m[7]!,
+    i = m[8]!;
+  return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+}
+
+/**
+ * How far a matrix may be from orthogonal (after removing a uniform scale) and still be accepted
+ * by {@link fromMatrix}: `max |NᵀN - I|` entrywise, with `N = M / det(M)^(1/3)`.
+ */
+export const ORTHOGONALITY_TOLERANCE = 0.05;
+
+/**
+ * The unit quaternion (with `w ≥ 0`) of a rotation matrix (row-major, active).
+ *
+ * - A uniformly scaled rotation `s R` (s > 0, e.g. from an object's world matrix) gives the
+ *   quaternion of `R`.
+ * - A slightly non-orthogonal matrix (entrywise `|NᵀN - I| ≤ 0.05` after removing the scale, such as
+ *   a rounded or drifted matrix) gives the **nearest** rotation in the Frobenius norm (its polar
+ *   factor, by Higham's iteration), not whatever one formula happens to read off.
+ * - Robust in every branch: it reads the quaternion off the largest of `1 + trace` and the three
+ *   `1 + 2 m_ii - trace` (scipy's and Shepperd's choice), so trace near -1 and each branch switch
+ *   keep full precision.
+ *
+ * @throws RangeError if `m` does not have 9 finite entries, or is not a rotation: `det ≤ 0`
+ *   (a reflection or a singular matrix) or far from orthogonal (shear or non-uniform scale).
+ */
+export function fromMatrix(m: Mat3 | readonly number[]): Quat {
+  if (m.length !== 9) {
+    throw new RangeError(
+      `fromMatrix: expected 9 numbers (a 3×3 matrix, row-major), got ${m.length}.`,
+    );
+  }
+  for (let i = 0; i < 9; i++) {
+    if (!Number.isFinite(m[i])) {
+      throw new RangeError(
+        `fromMatrix: entry ${i} (row ${Math.floor(i / 3) + 1}, column ${(i % 3) + 1}) is not a finite number.`,
+      );
+    }
+  }
+  const det = determinant(m);
+  if (!(det > 0)) {
+    throw new RangeError(
+      `fromMatrix: the determinant is ${det}, so this is not a rotation (a rotation has det = +1; det ≤ 0 means a reflection or a collapsed axis). Check the signs of one row or column.`,
+    );
+  }
+  const k = Math.cbrt(det);
+  const a = new Float64Array(9);
+  for (let i = 0; i < 9; i++) a[i] = m[i]! / k;
+  // Orthogonality check on the scale-free matrix N = M / det^(1/3).
+  let err = 0;
+  for (let i = 0; i < 3; i++) {
+    for (let j = 0; j < 3; j++) {
+      const g = a[i]! * a[j]! + a[3 + i]! * a[3 + j]! + a[6 + i]! * a[6 + j]!;
+      err = Math.max(err, Math.abs(g - (i === j ? 1 : 0)));
+    }
+  }
+  if (err > ORTHOGONALITY_TOLERANCE) {
+    throw new RangeError(
+      `fromMatrix: the matrix is far from a rotation (its columns are off orthonormal by ${err.toPrecision(3)} after removing uniform scale). ` +
+        'Remove shear or non-uniform scale first; a rotation matrix has orthonormal columns.',
+    );
+  }
+  if (err > 1e-15) polarFactor(a);
+  return quatFromOrthogonal(a);
+}
+
+/**
+ * Replaces `a` (near-orthogonal, det > 0) in place by its orthogonal polar factor, the nearest
+ * rotation in the Frobenius norm, with Newton's iteration `X ← (X + X⁻ᵀ) / 2` (quadratic
+ * convergence; a handful of steps from a 5% error to machine precision).
+ */
+function polarFactor(a: Float64Array): void {
+  for (let iter = 0; iter < 50; iter++) {
+    const [a0, a1, a2, a3, a4, a5, a6, a7, a8] = a as unknown as number[] as [
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+      number,
+    ];
+    // Cofactor matrix C; X⁻ᵀ = C / det.
+    const c0 = a4 * a8 - a5 * a7;
+    const c1 = a5 * a6 - a3 * a8;
+    const c2 = a3 * a7 - a4 * a6;
+    const c3 = a2 * a7 - a1 * a8;
+    const c4 = a0 * a8 - a2 * a6;
+    const c5 = a1 * a6 - a0 * a7;
+    const c6 = a1 * a5 - a2 * a4;
+    const c7 = a2 * a3 - a0 * a5;
+    const c8 = a0 * a4 - a1 * a3;
+    const d = a0 * c0 + a1 * c1 + a2 * c2;
+    const c = [c0, c1, c2, c3, c4, c5, c6, c7, c8];
+    let change = 0;
+    for (let i = 0; i < 9; i++) {
+      const next = 0.5 * (a[i]! + c[i]! / d);
+      change = Math.max(change, Math.abs(next - a[i]!));
+      a[i] = next;
+    }
+    // Quadratic convergence: once a step moves < 1e-10, this iterate is within ~1e-20 of the limit.
+    if (change < 1e-10) return;
+  }
+}
+
+/** Quaternion of an orthogonal matrix with det +1, normalised, w ≥ 0. */
+function quatFromOrthogonal(a: Float64Array): Quat {
+  const m00 = a[0]!,
+    m01 = a[1]!,
+    m02 = a[2]!;
+  const m10 = a[3]!,
+    m11 = a[4]!,
+    m12 = a[5]!;
+  const m20 = a[6]!,
+    m21 = a[7]!,
+    m22 = a[8]!;
+  const tr = m00 + m11 + m22;
+  let w: number, x: number, y: number, z: number;
+  // Each candidate is 4× one squared component; the largest is ≥ 1, so nothing cancels badly.
+  if (tr >= m00 && tr >= m11 && tr >= m22) {
+    w = 1 + tr;
+    x = m21 - m12;
+    y = m02 - m20;
+    z = m10 - m01;
+  } else if (m00 >= m11 && m00 >= m22) {
+    x = 1 + m00 - m11 - m22;
+    y = m01 + m10;
+    z = m02 + m20;
+    w = m21 - m12;
+  } else if (m11 >= m22) {
+    y = 1 + m11 - m00 - m22;
+    x = m01 + m10;
+    z = m12 + m21;
+    w = m02 - m20;
+  } else {
+    z = 1 + m22 - m00 - m11;
+    x = m02 + m20;
+    y = m12 + m21;
+    w = m10 - m01;
+  }
+  const n = Math.sqrt(w * w + x * x + y * y + z * z);
+  const s = w < 0 ? -1 / n : 1 / n;
+  return { w: w * s, x: x * s, y: y * s, z: z * s };
+}
