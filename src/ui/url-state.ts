@@ -16,7 +16,9 @@ export interface ParamSpec<T> {
 
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 export type Schema = Record<string, ParamSpec<any>>;
-export type Values<S extends Schema> = { [K in keyof S]: S[K] extends ParamSpec<infer T> ? T : never };
+export type Values<S extends Schema> = {
+  [K in keyof S]: S[K] extends ParamSpec<infer T> ? T : never;
+};
 
 export interface UrlState {
   /** Reads the schema's params from the hash. Invalid ones take their default and raise a notice. */
@@ -25,4 +27,364 @@ export interface UrlState {
   write<S extends Schema>(schema: S, values: Values<S>): void;
   /** The absolute URL of the current view, state included (for "copy link" and the Embed snippet). */
   href(): string;
+}
+
+/** A parameter the URL carried that could not be used. */
+export interface InvalidParam {
+  readonly key: string;
+  readonly raw: string;
+  /** What a valid value looks like; undefined for a parameter the lesson does not know. */
+  readonly expects: string | undefined;
+}
+
+/** The notice text for one ignored parameter: `Ignored t=abc: expected a number from 0 to 1`. */
+export function describeInvalid(param: InvalidParam): string {
+  const shown = param.raw.length > 40 ? `${param.raw.slice(0, 40)}…` : param.raw;
+  return param.expects === undefined
+    ? `Ignored ${param.key}=${shown}: this lesson has no setting called “${param.key}”`
+    : `Ignored ${param.key}=${shown}: expected ${param.expects}`;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parameter factories
+// ---------------------------------------------------------------------------------------------
+
+const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+
+function parseNumber(raw: string): number | undefined {
+  const text = raw.trim().replace(/\u2212/g, '-');
+  if (!NUMBER.test(text)) return undefined;
+  const value = Number(text);
+  return Number.isFinite(value) ? value : undefined;
+}
+
+/** Shortest decimal text with at most `digits` decimals; never `-0`, never exponent notation. */
+export function formatNumber(value: number, digits: number): string {
+  const fixed = value.toFixed(digits);
+  const trimmed = fixed.includes('.') ? fixed.replace(/\.?0+$/, '') : fixed;
+  return trimmed === '-0' ? '0' : trimmed;
+}
+
+function range(min: number, max: number): string {
+  return `from ${formatNumber(min, 6)} to ${formatNumber(max, 6)}`;
+}
+
+export interface NumberParamOptions {
+  readonly default: number;
+  readonly min: number;
+  readonly max: number;
+  /** Decimals kept in the URL (default 3). */
+  readonly digits?: number;
+}
+
+/** A real number in [min, max], written with `digits` decimals. */
+export function numberParam(options: NumberParamOptions): ParamSpec<number> {
+  const digits = options.digits ?? 3;
+  return {
+    default: options.default,
+    expects: `a number ${range(options.min, options.max)}`,
+    parse(raw) {
+      const value = parseNumber(raw);
+      if (value === undefined || value < options.min || value > options.max) return undefined;
+      return value;
+    },
+    format: (value) => formatNumber(value, digits),
+  };
+}
+
+/** A whole number in [min, max]. */
+export function intParam(options: {
+  default: number;
+  min: number;
+  max: number;
+}): ParamSpec<number> {
+  return {
+    default: options.default,
+    expects: `a whole number ${range(options.min, options.max)}`,
+    parse(raw) {
+      const value = parseNumber(raw);
+      if (value === undefined || !Number.isInteger(value)) return undefined;
+      return value >= options.min && value <= options.max ? value : undefined;
+    },
+    format: (value) => String(Math.round(value)),
+  };
+}
+
+/** An on/off switch, written `1` or `0` (also accepts true/false, on/off, yes/no). */
+export function boolParam(defaultValue: boolean): ParamSpec<boolean> {
+  return {
+    default: defaultValue,
+    expects: '1 or 0',
+    parse(raw) {
+      const text = raw.trim().toLowerCase();
+      if (['1', 'true', 'on', 'yes'].includes(text)) return true;
+      if (['0', 'false', 'off', 'no'].includes(text)) return false;
+      return undefined;
+    },
+    format: (value) => (value ? '1' : '0'),
+  };
+}
+
+/** One of a fixed list of words (case-insensitive when read). */
+export function enumParam<const T extends string>(
+  values: readonly T[],
+  defaultValue: T,
+): ParamSpec<T> {
+  return {
+    default: defaultValue,
+    expects: `one of ${values.join(', ')}`,
+    parse(raw) {
+      const text = raw.trim().toLowerCase();
+      return values.find((v) => v.toLowerCase() === text);
+    },
+    format: (value) => value,
+  };
+}
+
+/**
+ * A comma-separated list of items, e.g. a quaternion `1,0,0,0` or keyframes. `length` fixes the
+ * count; otherwise `minLength`/`maxLength` bound it.
+ */
+export function listParam<T>(
+  item: ParamSpec<T>,
+  options: { default: readonly T[]; length?: number; minLength?: number; maxLength?: number },
+): ParamSpec<readonly T[]> {
+  const min = options.length ?? options.minLength ?? 0;
+  const max = options.length ?? options.maxLength ?? 64;
+  const count = options.length !== undefined ? `${options.length}` : `${min} to ${max}`;
+  const itemExpects = item.expects.replace(/^an? /, '');
+  return {
+    default: options.default,
+    expects: `${count} comma-separated values, each ${itemExpects}`,
+    parse(raw) {
+      if (raw.trim() === '') return min === 0 ? [] : undefined;
+      const parts = raw.split(',');
+      if (parts.length < min || parts.length > max) return undefined;
+      const out: T[] = [];
+      for (const part of parts) {
+        const value = item.parse(part);
+        if (value === undefined) return undefined;
+        out.push(value);
+      }
+      return out;
+    },
+    format: (value) => value.map((v) => item.format(v)).join(','),
+  };
+}
+
+export interface Vec3 {
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+}
+
+/**
+ * A 3-vector written `x,y,z`, each component in [min, max] (default ±1000). With `nonZero`, the
+ * zero vector is rejected (an axis needs a direction).
+ */
+export function vec3Param(options: {
+  default: Vec3;
+  min?: number;
+  max?: number;
+  digits?: number;
+  nonZero?: boolean;
+}): ParamSpec<Vec3> {
+  const min = options.min ?? -1000;
+  const max = options.max ?? 1000;
+  const list = listParam(numberParam({ default: 0, min, max, digits: options.digits ?? 3 }), {
+    default: [options.default.x, options.default.y, options.default.z],
+    length: 3,
+  });
+  return {
+    default: options.default,
+    expects: `three numbers ${range(min, max)} separated by commas${options.nonZero ? ', not all zero' : ''}`,
+    parse(raw) {
+      const v = list.parse(raw);
+      if (!v) return undefined;
+      const [x = 0, y = 0, z = 0] = v;
+      if (options.nonZero && x === 0 && y === 0 && z === 0) return undefined;
+      return { x, y, z };
+    },
+    format: (v) => list.format([v.x, v.y, v.z]),
+  };
+}
+
+/** A quaternion written `w,x,y,z` (scalar first, like the paper's a + bi + cj + dk). */
+export function quatParam(options: {
+  default: { w: number; x: number; y: number; z: number };
+  digits?: number;
+  nonZero?: boolean;
+}): ParamSpec<{ w: number; x: number; y: number; z: number }> {
+  const d = options.default;
+  const list = listParam(
+    numberParam({ default: 0, min: -1e6, max: 1e6, digits: options.digits ?? 4 }),
+    {
+      default: [d.w, d.x, d.y, d.z],
+      length: 4,
+    },
+  );
+  return {
+    default: d,
+    expects: `four numbers w,x,y,z separated by commas${options.nonZero ? ', not all zero' : ''}`,
+    parse(raw) {
+      const v = list.parse(raw);
+      if (!v) return undefined;
+      const [w = 0, x = 0, y = 0, z = 0] = v;
+      if (options.nonZero && w === 0 && x === 0 && y === 0 && z === 0) return undefined;
+      return { w, x, y, z };
+    },
+    format: (q) => list.format([q.w, q.x, q.y, q.z]),
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pure hash helpers (unit-tested without a DOM)
+// ---------------------------------------------------------------------------------------------
+
+export interface ParsedHash {
+  /** The route after `#/`, e.g. `slerp`, `errata`, or `` for home. */
+  readonly route: string;
+  readonly params: URLSearchParams;
+}
+
+/** Splits `#/slerp?t=0.35` into `{ route: 'slerp', params: t=0.35 }`. */
+export function parseHash(hash: string): ParsedHash {
+  const text = hash.replace(/^#/, '');
+  const q = text.indexOf('?');
+  const path = q >= 0 ? text.slice(0, q) : text;
+  const query = q >= 0 ? text.slice(q + 1) : '';
+  let route = path.replace(/^\/+/, '').replace(/\/+$/, '');
+  try {
+    route = decodeURIComponent(route);
+  } catch {
+    // A malformed escape is simply an unknown route.
+  }
+  return { route, params: new URLSearchParams(query) };
+}
+
+/** Builds `#/route?k=v` with readable commas (`axis=0,0,1`, not `0%2C0%2C1`). */
+export function buildHash(route: string, params: URLSearchParams): string {
+  const query = params.toString().replace(/%2C/gi, ',');
+  return `#/${route}${query ? `?${query}` : ''}`;
+}
+
+/** Reads a schema from params: valid values, defaults for the rest, and what was ignored. */
+export function readParams<S extends Schema>(
+  schema: S,
+  params: URLSearchParams,
+): { values: Values<S>; invalid: InvalidParam[] } {
+  const values: Record<string, unknown> = {};
+  const invalid: InvalidParam[] = [];
+  for (const [key, spec] of Object.entries(schema)) {
+    const raw = params.get(key);
+    if (raw === null) {
+      values[key] = spec.default;
+      continue;
+    }
+    let value: unknown;
+    try {
+      value = spec.parse(raw);
+    } catch {
+      value = undefined;
+    }
+    if (value === undefined) {
+      values[key] = spec.default;
+      invalid.push({ key, raw, expects: spec.expects });
+    } else {
+      values[key] = value;
+    }
+  }
+  return { values: values as Values<S>, invalid };
+}
+
+function same(a: unknown, b: unknown, format: (v: unknown) => string): boolean {
+  return Object.is(a, b) || format(a) === format(b);
+}
+
+/** Writes a schema's values into params, omitting defaults; other keys are left alone. */
+export function writeParams<S extends Schema>(
+  schema: S,
+  values: Values<S>,
+  params: URLSearchParams,
+): void {
+  for (const [key, spec] of Object.entries(schema)) {
+    const value = (values as Record<string, unknown>)[key];
+    const format = (v: unknown): string => spec.format(v);
+    if (value === undefined || same(value, spec.default, format)) params.delete(key);
+    else params.set(key, spec.format(value));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The browser implementation the shell hands to a lesson
+// ---------------------------------------------------------------------------------------------
+
+export interface BrowserUrlState extends UrlState {
+  /** Keys the lesson's schemas have read so far (the shell reports the others as unknown). */
+  readonly knownKeys: ReadonlySet<string>;
+  /** Writes any pending change now. */
+  flush(): void;
+  /** Stops writing (the lesson is being unmounted). */
+  dispose(): void;
+}
+
+/**
+ * The UrlState for lesson `route`. Writes are coalesced (browsers throttle history.replaceState
+ * when a slider fires it on every input), and never touch the URL once the route has changed.
+ */
+export function createUrlState(
+  route: string,
+  onInvalid: (params: InvalidParam[]) => void,
+): BrowserUrlState {
+  const knownKeys = new Set<string>();
+  let pending: URLSearchParams | null = null;
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  let disposed = false;
+
+  const current = (): URLSearchParams => {
+    const parsed = parseHash(location.hash);
+    return parsed.route === route ? parsed.params : new URLSearchParams();
+  };
+
+  const flush = (): void => {
+    if (timer !== null) clearTimeout(timer);
+    timer = null;
+    if (!pending || disposed) return;
+    const params = pending;
+    pending = null;
+    if (parseHash(location.hash).route !== route) return;
+    const hash = buildHash(route, params);
+    if (hash !== location.hash) {
+      history.replaceState(history.state, '', `${location.pathname}${location.search}${hash}`);
+    }
+  };
+
+  return {
+    knownKeys,
+    read(schema) {
+      for (const key of Object.keys(schema)) knownKeys.add(key);
+      const { values, invalid } = readParams(schema, pending ?? current());
+      if (invalid.length > 0) onInvalid(invalid);
+      return values;
+    },
+    write(schema, values) {
+      if (disposed) return;
+      for (const key of Object.keys(schema)) knownKeys.add(key);
+      const params = pending ?? current();
+      writeParams(schema, values, params);
+      pending = params;
+      if (timer === null) timer = setTimeout(flush, 100);
+    },
+    href() {
+      flush();
+      return location.href;
+    },
+    flush,
+    dispose() {
+      if (timer !== null) clearTimeout(timer);
+      timer = null;
+      pending = null;
+      disposed = true;
+    },
+  };
 }

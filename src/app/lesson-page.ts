@@ -1,0 +1,279 @@
+/**
+ * One lesson page: the shell's layout (title, pager, reading column, sticky figure, controls, key
+ * panels), the lazily loaded lesson and its stage, URL-state notices and the Embed snippet.
+ */
+import { lessons } from '../lessons/registry';
+import type { LessonEntry, LessonModule, MountedLesson } from '../lessons/types';
+import type { Stage } from '../render/stage';
+import { createUrlState, describeInvalid, parseHash, type InvalidParam } from '../ui/url-state';
+import { showNotice, type Notice } from '../ui/notice';
+import { el, setMeta, SITE } from './dom';
+import { embedSnippet, fullLessonHref } from './router';
+
+export interface LessonPageOptions {
+  readonly embed: boolean;
+  readonly reducedMotion: boolean;
+}
+
+export interface LessonPage {
+  /** Resolves when the lesson has mounted (or failed with a visible message). */
+  readonly ready: Promise<void>;
+  dispose(): void;
+}
+
+function pager(entry: LessonEntry): HTMLElement {
+  const index = lessons.findIndex((l) => l.id === entry.id);
+  const prev = lessons[index - 1];
+  const next = lessons[index + 1];
+  const nav = el('nav', {
+    className: 'pager',
+    attrs: { 'aria-label': 'Previous and next lesson' },
+  });
+  nav.append(
+    prev
+      ? el(
+          'a',
+          { className: 'pager-prev', attrs: { href: `#/${prev.id}`, rel: 'prev' } },
+          el('span', { className: 'pager-dir', text: '← Previous' }),
+          el('span', { text: prev.title }),
+        )
+      : el(
+          'a',
+          { className: 'pager-prev', attrs: { href: '#/' } },
+          el('span', { className: 'pager-dir', text: '← Home' }),
+          el('span', { text: 'All lessons' }),
+        ),
+    next
+      ? el(
+          'a',
+          { className: 'pager-next', attrs: { href: `#/${next.id}`, rel: 'next' } },
+          el('span', { className: 'pager-dir', text: 'Next →' }),
+          el('span', { text: next.title }),
+        )
+      : el(
+          'a',
+          { className: 'pager-next', attrs: { href: '#/errata' } },
+          el('span', { className: 'pager-dir', text: 'Next →' }),
+          el('span', { text: 'Errata' }),
+        ),
+  );
+  return nav;
+}
+
+export function mountLessonPage(
+  host: HTMLElement,
+  entry: LessonEntry,
+  options: LessonPageOptions,
+): LessonPage {
+  const { embed, reducedMotion } = options;
+  const index = lessons.findIndex((l) => l.id === entry.id);
+  setMeta(`${entry.title} (${entry.section}) · ${SITE}`, entry.summary);
+
+  const article = el('article', {
+    className: `lesson${embed ? ' lesson-embed' : ''}`,
+    attrs: { 'data-lesson': entry.id, 'aria-labelledby': `lesson-title-${entry.id}` },
+  });
+  const notices = el('div', { className: 'notices' });
+  const text = el('div', { className: 'lesson-text' });
+  const figure = el('figure', {
+    className: 'lesson-figure',
+    attrs: { 'aria-label': `${entry.title}: 3D view` },
+  });
+  const loading = el('p', {
+    className: 'stage-loading',
+    attrs: { role: 'status' },
+    text: 'Loading the 3D scene…',
+  });
+  figure.append(loading);
+  const controls = el('div', {
+    className: 'lesson-controls',
+    attrs: { role: 'group', 'aria-label': 'Controls' },
+  });
+  const keyPanels = el('div', { className: 'lesson-keypanels' });
+  const tools = el('div', { className: 'lesson-tools' });
+
+  if (embed) {
+    const bar = el(
+      'header',
+      { className: 'embed-bar' },
+      el(
+        'h1',
+        { className: 'embed-title', attrs: { id: `lesson-title-${entry.id}`, tabindex: '-1' } },
+        entry.title,
+        el('span', { className: 'muted', text: ` ${entry.section}` }),
+      ),
+      el('a', {
+        className: 'embed-open',
+        attrs: { href: fullLessonHref(location.href), target: '_blank', rel: 'noopener' },
+        text: 'Open full lesson ↗',
+      }),
+    );
+    article.append(
+      bar,
+      notices,
+      el(
+        'div',
+        { className: 'lesson-layout' },
+        el('div', { className: 'lesson-aside' }, figure, controls, keyPanels),
+      ),
+    );
+  } else {
+    const header = el(
+      'header',
+      { className: 'lesson-header' },
+      el('p', {
+        className: 'lesson-kicker',
+        text: `Lesson ${index + 1} of ${lessons.length} · Paper ${entry.section}`,
+      }),
+      el(
+        'h1',
+        { attrs: { id: `lesson-title-${entry.id}`, tabindex: '-1' } },
+        entry.title,
+        ' ',
+        el('span', { className: 'lesson-section', text: entry.section }),
+      ),
+      pager(entry),
+    );
+    article.append(
+      header,
+      notices,
+      el(
+        'div',
+        { className: 'lesson-layout' },
+        text,
+        el('div', { className: 'lesson-aside' }, figure, controls, tools, keyPanels),
+      ),
+    );
+  }
+  host.append(article);
+
+  const url = createUrlState(entry.id, (invalid) => reportInvalid(invalid));
+  const pendingInvalid: InvalidParam[] = [];
+  let invalidNotice: Notice | null = null;
+  function reportInvalid(invalid: InvalidParam[]): void {
+    for (const p of invalid)
+      if (!pendingInvalid.some((q) => q.key === p.key)) pendingInvalid.push(p);
+    invalidNotice?.dismiss();
+    invalidNotice = showNotice(notices, {
+      kind: 'warning',
+      title: 'Some settings in this link were ignored; the rest loaded.',
+      lines: pendingInvalid.map(describeInvalid),
+    });
+    invalidNotice.element.classList.add('notice-url');
+  }
+
+  let stage: Stage | null = null;
+  let mounted: MountedLesson | null = null;
+  let disposed = false;
+
+  if (!embed) tools.append(...embedTools(entry, () => url.href()));
+
+  const ready = Promise.all([entry.load(), import('../render/stage')])
+    .then(([lesson, stageModule]: [LessonModule, typeof import('../render/stage')]) => {
+      if (disposed) return;
+      loading.remove();
+      stage = stageModule.createStage(figure);
+      mounted = lesson.mount(article, {
+        url,
+        stage,
+        slots: { text, controls, keyPanels },
+        embed,
+        reducedMotion,
+      });
+      const unknown = [...parseHash(location.hash).params.entries()]
+        .filter(([key]) => !url.knownKeys.has(key))
+        .map(([key, raw]) => ({ key, raw, expects: undefined }));
+      if (unknown.length > 0) reportInvalid(unknown);
+      stage.requestRender();
+      article.dataset.ready = 'true';
+    })
+    .catch((error: unknown) => {
+      if (disposed) return;
+      loading.remove();
+      const message = error instanceof Error ? error.message : String(error);
+      showNotice(notices, {
+        kind: 'error',
+        title: 'This lesson could not start.',
+        lines: [
+          `${message}. Reload the page to try again; if it keeps failing, check your connection.`,
+        ],
+        dismissible: false,
+      });
+      article.dataset.ready = 'error';
+      console.error(error);
+    });
+
+  return {
+    ready,
+    dispose() {
+      if (disposed) return;
+      disposed = true;
+      url.dispose();
+      try {
+        (mounted as MountedLesson | null)?.dispose();
+      } finally {
+        (stage as Stage | null)?.dispose();
+        article.remove();
+      }
+    },
+  };
+}
+
+/** "Copy link" and "Embed" (an iframe snippet for the current view, state included). */
+function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
+  const status = el('p', {
+    className: 'tools-status',
+    attrs: { role: 'status', 'aria-live': 'polite' },
+  });
+  const copy = async (textToCopy: string, done: string, fallback: string): Promise<void> => {
+    try {
+      await navigator.clipboard.writeText(textToCopy);
+      status.textContent = done;
+    } catch {
+      status.textContent = fallback;
+    }
+  };
+  const linkButton = el('button', {
+    className: 'control-button',
+    text: 'Copy link',
+    attrs: { type: 'button' },
+  });
+  linkButton.addEventListener('click', () => {
+    void copy(href(), 'Copied a link to this view.', `Copy this link: ${href()}`);
+  });
+
+  const panelId = `embed-panel-${entry.id}`;
+  const embedButton = el('button', {
+    className: 'control-button',
+    text: 'Embed',
+    attrs: { type: 'button', 'aria-expanded': 'false', 'aria-controls': panelId },
+  });
+  const textareaId = `embed-code-${entry.id}`;
+  const textarea = el('textarea', {
+    className: 'embed-code',
+    attrs: { id: textareaId, readonly: '', rows: '4', spellcheck: 'false' },
+  });
+  const panel = el(
+    'div',
+    { className: 'embed-panel', attrs: { id: panelId, hidden: '' } },
+    el('label', {
+      attrs: { for: textareaId },
+      text: 'Paste this into your course page to embed this view:',
+    }),
+    textarea,
+  );
+  embedButton.addEventListener('click', () => {
+    const open = embedButton.getAttribute('aria-expanded') !== 'true';
+    embedButton.setAttribute('aria-expanded', String(open));
+    panel.hidden = !open;
+    if (!open) return;
+    textarea.value = embedSnippet(href(), `${entry.title} (Quaternion Lab)`);
+    textarea.select();
+    void copy(
+      textarea.value,
+      'Copied the embed snippet.',
+      'Select the snippet and copy it (Ctrl+C or ⌘C).',
+    );
+  });
+  return [el('div', { className: 'tools-row' }, linkButton, embedButton), panel, status];
+}
