@@ -168,8 +168,8 @@ function eulerCore(q: Quat, seq: EulerSequence): EulerCore {
   }
   // Bernardes & Viollet (2022), as in scipy: the algorithm is stated for extrinsic sequences, so an
   // intrinsic one is read backwards.
-  let [i, j, k] = p.extrinsic ? p.axes : [p.axes[2], p.axes[1], p.axes[0]];
-  if (p.proper) k = 3 - i - j;
+  const [i, j, last] = p.extrinsic ? p.axes : [p.axes[2], p.axes[1], p.axes[0]];
+  const k = p.proper ? 3 - i - j : last;
   const sign = ((i - j) * (j - k) * (k - i)) / 2;
   let a: number, b: number, c: number, d: number;
   if (p.proper) {

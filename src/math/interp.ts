@@ -5,10 +5,14 @@
 import type { Quat } from './types';
 import { inverse, multiply, pow } from './quat';
 
+/** `sin Ω` of the last {@link arc} call (a module-level slot, so `arc` can return two numbers without allocating). */
+let arcSin = 0;
+
 /**
- * The arc `Ω ∈ [0, π]` between `a` and `b` on the unit 3-sphere with `sin Ω`, computed as
- * `Ω = atan2(|a - b| |a + b| / 2, a · b)`. Unlike `acos(a · b)` it is accurate to the last bit when
- * `Ω` is tiny (acos loses half the digits there, the source of three.js's 1e-6 rad error).
+ * The arc `Ω ∈ [0, π]` between `a` and `b` on the unit 3-sphere, as `Ω = 2 atan2(|a - b|, |a + b|)`,
+ * and its sine `sin Ω = 2 |a - b| |a + b| / (|a - b|² + |a + b|²)` (left in `arcSin`). Unlike
+ * `acos(a · b)` this is accurate to the last bit when `Ω` is tiny (acos loses half the digits
+ * there), and the sine is consistent with `Ω` without another trigonometric call.
  */
 function arc(
   aw: number,
@@ -30,10 +34,13 @@ function arc(
     pz = az + bz;
   const dm = mw * mw + mx * mx + my * my + mz * mz;
   const dp = pw * pw + px * px + py * py + pz * pz;
-  return 2 * Math.atan2(Math.sqrt(dm), Math.sqrt(dp));
+  const rm = Math.sqrt(dm);
+  const rp = Math.sqrt(dp);
+  arcSin = (2 * rm * rp) / (dm + dp);
+  return 2 * Math.atan2(rm, rp);
 }
 
-/** `(sin((1-t)Ω) a + sin(tΩ) b) / sin Ω`, with the `Ω → 0` limit `(1-t) a + t b`. */
+/** `(sin((1-t)Ω) a + sin(tΩ) b) / sin Ω` given `s = sin Ω`, with the `Ω → 0` limit `(1-t) a + t b`. */
 function sphericalBlend(
   aw: number,
   ax: number,
@@ -80,7 +87,19 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
   if (t === 0) return a;
   if (t === 1) return { w: bw, x: bx, y: by, z: bz };
   const omega = arc(a.w, a.x, a.y, a.z, bw, bx, by, bz);
-  return sphericalBlend(a.w, a.x, a.y, a.z, bw, bx, by, bz, t, omega);
+  return renormalize(sphericalBlend(a.w, a.x, a.y, a.z, bw, bx, by, bz, t, omega, arcSin));
+}
+
+/**
+ * Pulls a nearly unit result back onto the unit sphere. Rounding in the blend leaves |q| a few ulp
+ * from 1; one Newton step for 1/√n², `f = (3 - n²) / 2`, fixes that without a square root or a
+ * division. Inputs far from unit (not rotations) get a full normalisation instead.
+ */
+function renormalize(q: Quat): Quat {
+  const n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  const e = n2 - 1;
+  const f = e < 1e-6 && e > -1e-6 ? 1 - 0.5 * e : n2 > 0 ? 1 / Math.sqrt(n2) : 1;
+  return { w: q.w * f, x: q.x * f, y: q.y * f, z: q.z * f };
 }
 
 /**
@@ -103,7 +122,7 @@ export function slerpShoemake(a: Quat, b: Quat, t: number): Quat {
       z: c * a.z + s * a.y,
     };
   }
-  return sphericalBlend(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, omega);
+  return sphericalBlend(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, omega, arcSin);
 }
 
 /**
