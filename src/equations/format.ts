@@ -1,0 +1,213 @@
+/**
+ * Number and object formatting for TeX. Pure string functions: no DOM, no KaTeX.
+ *
+ * Conventions (design/UI.md "Type"):
+ * - a fixed number of significant digits (3 by default);
+ * - in TeX the hyphen `-` in math mode *is* typeset as a proper minus sign (−), so the TeX strings
+ *   here use `-`; plain-text output ({@link formatPlain}, {@link residualText}) uses U+2212 itself;
+ * - a sum never shows `+ -0.500`, it shows `- 0.500`;
+ * - `-0` is never shown, and neither is float noise below {@link ZERO_BELOW}: both print as `0`;
+ * - quaternions print as `a + b\mathbf{i} + c\mathbf{j} + d\mathbf{k}`, vectors and 3×3 matrices as
+ *   `bmatrix`.
+ */
+import type { Mat3, Quat, Vec3 } from '../math';
+
+/** Significant digits used when a caller does not ask for another count. */
+export const DEFAULT_DIGITS = 3;
+
+/**
+ * Magnitudes below this print as `0`. Panel values are of order 1, so anything this small is the
+ * float noise of a computation that is exactly 0 in real arithmetic (e.g. `cos(π/2)` = 6.1e-17).
+ */
+export const ZERO_BELOW = 1e-12;
+
+/** The proper minus sign (U+2212) for plain text. */
+export const MINUS = '\u2212';
+
+/** Magnitudes outside [1e-3, 1e4) print in scientific notation, `1.23 \times 10^{-4}`. */
+const SCI_LOW = 1e-3;
+const SCI_HIGH = 1e4;
+
+function clampDigits(digits: number): number {
+  return Math.min(15, Math.max(1, Math.round(digits)));
+}
+
+interface Parts {
+  readonly negative: boolean;
+  /** Mantissa text, always positive, e.g. `0.500`, `12.3`, `1.23`. */
+  readonly mantissa: string;
+  /** Power of ten for scientific notation, or null. */
+  readonly exponent: number | null;
+}
+
+function parts(x: number, digits: number): Parts | null {
+  if (!Number.isFinite(x)) return null;
+  const d = clampDigits(digits);
+  const a = Math.abs(x);
+  if (a < ZERO_BELOW) return { negative: false, mantissa: '0', exponent: null };
+  if (a >= SCI_LOW && a < SCI_HIGH) {
+    const text = a.toPrecision(d);
+    // Rounding can carry into scientific notation (9999.7 -> "1.00e+4"): fall through to it.
+    if (!text.includes('e')) return { negative: x < 0, mantissa: text, exponent: null };
+  }
+  const [m, e] = a.toExponential(d - 1).split('e');
+  return { negative: x < 0, mantissa: m ?? '0', exponent: Number(e) };
+}
+
+/**
+ * A number as TeX with `digits` significant digits: `0.500`, `-12.3`, `1.23 \times 10^{-4}`.
+ * Zero, `-0` and noise below {@link ZERO_BELOW} give `0`. Non-finite input gives `\text{—}`, so that
+ * a panel never shows NaN (callers should report such states through their check instead).
+ */
+export function num(x: number, digits = DEFAULT_DIGITS): string {
+  const p = parts(x, digits);
+  if (!p) return '\\text{—}';
+  return (p.negative ? '-' : '') + magnitudeTex(p);
+}
+
+function magnitudeTex(p: Parts): string {
+  return p.exponent === null ? p.mantissa : `${p.mantissa} \\times 10^{${p.exponent}}`;
+}
+
+/** True when `x` prints with a minus sign (so `-0` and noise are not negative). */
+export function printsNegative(x: number, digits = DEFAULT_DIGITS): boolean {
+  return parts(x, digits)?.negative ?? false;
+}
+
+/** The absolute value of `x` as TeX, for a caller that writes the sign itself. */
+export function magnitude(x: number, digits = DEFAULT_DIGITS): string {
+  const p = parts(x, digits);
+  return p ? magnitudeTex(p) : '\\text{—}';
+}
+
+/**
+ * A factor inside a product: negative numbers get parentheses, `(-0.500)`, so that
+ * `0.300 \cdot (-0.500)` never reads as a subtraction.
+ */
+export function factor(x: number, digits = DEFAULT_DIGITS): string {
+  return printsNegative(x, digits) ? `(${num(x, digits)})` : num(x, digits);
+}
+
+/**
+ * A signed term of a sum. `first` terms keep a leading `-` only; later terms read ` + 0.500i` or
+ * ` - 0.500i` (never `+ -0.500`). `unit` is TeX appended to the coefficient, e.g. `\mathbf{i}`.
+ */
+export function term(x: number, unit: string, first: boolean, digits = DEFAULT_DIGITS): string {
+  const neg = printsNegative(x, digits);
+  const body = magnitude(x, digits) + unit;
+  if (first) return neg ? `-${body}` : body;
+  return neg ? ` - ${body}` : ` + ${body}`;
+}
+
+/** The three quaternion units as the paper typesets them (bold). */
+export const UNITS = ['\\mathbf{i}', '\\mathbf{j}', '\\mathbf{k}'] as const;
+
+/** A quaternion in the paper's Cartesian form `a + b\mathbf{i} + c\mathbf{j} + d\mathbf{k}`. */
+export function quatTex(q: Quat, digits = DEFAULT_DIGITS): string {
+  return (
+    term(q.w, '', true, digits) +
+    term(q.x, UNITS[0], false, digits) +
+    term(q.y, UNITS[1], false, digits) +
+    term(q.z, UNITS[2], false, digits)
+  );
+}
+
+/** A pure quaternion `x\mathbf{i} + y\mathbf{j} + z\mathbf{k}` (the paper's point in 3D). */
+export function pureTex(v: Vec3, digits = DEFAULT_DIGITS): string {
+  return (
+    term(v.x, UNITS[0], true, digits) +
+    term(v.y, UNITS[1], false, digits) +
+    term(v.z, UNITS[2], false, digits)
+  );
+}
+
+/** A quaternion wrapped in parentheses, for products: `(0.500 + 0.500\mathbf{i} + …)`. */
+export function quatParen(q: Quat, digits = DEFAULT_DIGITS): string {
+  return `\\left(${quatTex(q, digits)}\\right)`;
+}
+
+/** A column vector as a `bmatrix`. */
+export function vecTex(v: Vec3, digits = DEFAULT_DIGITS): string {
+  return `\\begin{bmatrix} ${num(v.x, digits)} \\\\ ${num(v.y, digits)} \\\\ ${num(v.z, digits)} \\end{bmatrix}`;
+}
+
+/** A 3×3 row-major matrix as a `bmatrix`. */
+export function matTex(m: Mat3 | readonly number[], digits = DEFAULT_DIGITS): string {
+  const rows: string[] = [];
+  for (let r = 0; r < 3; r++) {
+    const cells: string[] = [];
+    for (let c = 0; c < 3; c++) cells.push(num(m[3 * r + c] ?? Number.NaN, digits));
+    rows.push(cells.join(' & '));
+  }
+  return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
+}
+
+/** A 3×3 matrix of TeX cells (symbolic entries), row-major. */
+export function matCells(cells: readonly string[]): string {
+  const rows: string[] = [];
+  for (let r = 0; r < 3; r++)
+    rows.push([cells[3 * r], cells[3 * r + 1], cells[3 * r + 2]].join(' & '));
+  return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
+}
+
+/**
+ * A number as plain text (not TeX) with the proper minus sign: `−0.500`, `1.23e−4` style is not
+ * used here; scientific notation reads `1.23×10⁻⁴`.
+ */
+export function formatPlain(x: number, digits = DEFAULT_DIGITS): string {
+  const p = parts(x, digits);
+  if (!p) return '—';
+  const sign = p.negative ? MINUS : '';
+  if (p.exponent === null) return sign + p.mantissa;
+  return `${sign}${p.mantissa}×10${superscript(p.exponent)}`;
+}
+
+const SUPERSCRIPTS: Record<string, string> = {
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+  '-': '⁻',
+};
+
+function superscript(n: number): string {
+  return String(n)
+    .split('')
+    .map((ch) => SUPERSCRIPTS[ch] ?? ch)
+    .join('');
+}
+
+/**
+ * A residual for the check line, two significant digits: `0`, `0.73`, `2.2e−16` (with the proper
+ * minus in the exponent). Residuals are non-negative; exact zero prints as `0` (not hidden by
+ * {@link ZERO_BELOW}: a check line reports the float noise it measured).
+ */
+export function residualText(r: number): string {
+  if (Number.isNaN(r)) return '—';
+  if (r === Infinity) return '∞';
+  const a = Math.abs(r);
+  if (a === 0) return '0';
+  if (a >= 1e-3 && a < 1e4) {
+    const text = a.toPrecision(2);
+    if (!text.includes('e')) return text;
+  }
+  const [m, e] = a.toExponential(1).split('e');
+  const exp = Number(e);
+  return `${m}e${exp < 0 ? MINUS + String(-exp) : String(exp)}`;
+}
+
+/** Degrees from radians, for labels; exact multiples of π print cleanly thanks to rounding. */
+export function degrees(rad: number): number {
+  return (rad * 180) / Math.PI;
+}
+
+/** An angle as TeX in degrees with a radian gloss: `45.0^\circ` (design/UI.md: degrees in, radians alongside). */
+export function angleTex(rad: number, digits = DEFAULT_DIGITS): string {
+  return `${num(degrees(rad), digits)}^\\circ`;
+}
