@@ -192,8 +192,10 @@ export function log(q: Quat): Quat {
     return q.w >= 0 ? { w: lnN, x: 0, y: 0, z: 0 } : { w: lnN, x: Math.PI, y: 0, z: 0 };
   }
   // atan2 keeps θ exact to the last bit for small angles, where acos(w/|q|) loses half the digits.
-  const f = Math.atan2(r, q.w) / r;
-  return { w: lnN, x: q.x * f, y: q.y * f, z: q.z * f };
+  const theta = Math.atan2(r, q.w);
+  // θ / r overflows when r is subnormal, so scale the unit axis instead.
+  const u = unitOf(q.x, q.y, q.z, r);
+  return { w: lnN, x: u.x * theta, y: u.y * theta, z: u.z * theta };
 }
 
 /**
@@ -219,8 +221,9 @@ export function pow(q: Quat, t: number): Quat {
     return { w: nt * Math.cos(t * Math.PI), x: nt * Math.sin(t * Math.PI), y: 0, z: 0 };
   }
   const theta = Math.atan2(r, q.w);
-  const f = (nt * Math.sin(t * theta)) / r;
-  return { w: nt * Math.cos(t * theta), x: q.x * f, y: q.y * f, z: q.z * f };
+  const u = unitOf(q.x, q.y, q.z, r);
+  const s = nt * Math.sin(t * theta);
+  return { w: nt * Math.cos(t * theta), x: u.x * s, y: u.y * s, z: u.z * s };
 }
 
 /** The pure quaternion `0 + v_x i + v_y j + v_z k` (the paper's embedding of a vector). */
