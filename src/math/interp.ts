@@ -103,6 +103,17 @@ function renormalize(q: Quat): Quat {
 }
 
 /**
+ * The path from `a` to `-a` through `i a`: `a cos(tπ) + (i a) sin(tπ)`, where `i a = (-x, w, -z, y)`
+ * is a unit quaternion orthogonal to `a`. It equals `(-1)^t a` with the principal power, whose axis
+ * convention is `i` (see `log`).
+ */
+function antipodal(a: Quat, t: number): Quat {
+  const c = Math.cos(t * Math.PI);
+  const s = Math.sin(t * Math.PI);
+  return { w: c * a.w - s * a.x, x: c * a.x + s * a.w, y: c * a.y - s * a.z, z: c * a.z + s * a.y };
+}
+
+/**
  * The paper's Eq 5 (Shoemake's formula), literally: `sin((1-t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b` with
  * `cos Ω = a · b`. There is **no** sign flip, so when `a · b < 0` it takes the **long** arc (the
  * lesson shows this). `Ω` is computed stably, and as `Ω → 0` it tends to the linear limit with no
@@ -111,17 +122,7 @@ function renormalize(q: Quat): Quat {
  */
 export function slerpShoemake(a: Quat, b: Quat, t: number): Quat {
   const omega = arc(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
-  if (omega === Math.PI) {
-    // Antipodal: a cos(tπ) + (i a) sin(tπ), where i a = (-x, w, -z, y) is a unit quaternion ⟂ a.
-    const c = Math.cos(t * Math.PI);
-    const s = Math.sin(t * Math.PI);
-    return {
-      w: c * a.w - s * a.x,
-      x: c * a.x + s * a.w,
-      y: c * a.y - s * a.z,
-      z: c * a.z + s * a.y,
-    };
-  }
+  if (omega === Math.PI) return antipodal(a, t);
   return sphericalBlend(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, omega, arcSin);
 }
 
@@ -132,6 +133,8 @@ export function slerpShoemake(a: Quat, b: Quat, t: number): Quat {
  * path through `i a`.
  */
 export function slerpPower(a: Quat, b: Quat, t: number): Quat {
+  // b a⁻¹ would be -1 plus rounding noise, whose direction is arbitrary: take the documented path.
+  if (a.w === -b.w && a.x === -b.x && a.y === -b.y && a.z === -b.z) return antipodal(a, t);
   return multiply(pow(multiply(b, inverse(a)), t), a);
 }
 
