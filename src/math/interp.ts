@@ -3,7 +3,7 @@
  * literal slerp formulas (Eq 5 and Eq 6).
  */
 import type { Quat } from './types';
-import { inverse, multiply, pow } from './quat';
+import { inverse, multiply, normalize, pow } from './quat';
 
 /** `sin Ω` of the last {@link arc} call (a module-level slot, so `arc` can return two numbers without allocating). */
 let arcSin = 0;
@@ -34,9 +34,16 @@ function arc(
     pz = az + bz;
   const dm = mw * mw + mx * mx + my * my + mz * mz;
   const dp = pw * pw + px * px + py * py + pz * pz;
+  const sum = dm + dp;
+  // Squares that overflow or underflow (inputs far from unit) would poison Ω: report NaN so the
+  // caller retries with normalised inputs.
+  if (!(sum > 1e-290 && sum < 1e290)) {
+    arcSin = NaN;
+    return NaN;
+  }
   const rm = Math.sqrt(dm);
   const rp = Math.sqrt(dp);
-  arcSin = (2 * rm * rp) / (dm + dp);
+  arcSin = (2 * rm * rp) / sum;
   return 2 * Math.atan2(rm, rp);
 }
 
@@ -52,8 +59,8 @@ function sphericalBlend(
   bz: number,
   t: number,
   omega: number,
+  s: number,
 ): Quat {
-  const s = Math.sin(omega);
   let ka: number, kb: number;
   if (s === 0) {
     ka = 1 - t;
@@ -87,6 +94,8 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
   if (t === 0) return a;
   if (t === 1) return { w: bw, x: bx, y: by, z: bz };
   const omega = arc(a.w, a.x, a.y, a.z, bw, bx, by, bz);
+  // NaN here means components so large their squares overflowed; slerp is about directions.
+  if (omega !== omega) return slerp(normalize(a), normalize(b), t);
   return renormalize(sphericalBlend(a.w, a.x, a.y, a.z, bw, bx, by, bz, t, omega, arcSin));
 }
 
@@ -123,6 +132,7 @@ function antipodal(a: Quat, t: number): Quat {
 export function slerpShoemake(a: Quat, b: Quat, t: number): Quat {
   const omega = arc(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
   if (omega === Math.PI) return antipodal(a, t);
+  if (omega !== omega) return slerpShoemake(normalize(a), normalize(b), t);
   return sphericalBlend(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, t, omega, arcSin);
 }
 
@@ -135,6 +145,11 @@ export function slerpShoemake(a: Quat, b: Quat, t: number): Quat {
 export function slerpPower(a: Quat, b: Quat, t: number): Quat {
   // b a⁻¹ would be -1 plus rounding noise, whose direction is arbitrary: take the documented path.
   if (a.w === -b.w && a.x === -b.x && a.y === -b.y && a.z === -b.z) return antipodal(a, t);
+  const na = a.w * a.w + a.x * a.x + a.y * a.y + a.z * a.z;
+  const nb = b.w * b.w + b.x * b.x + b.y * b.y + b.z * b.z;
+  if (!(na > 1e-290 && na < 1e290 && nb > 1e-290 && nb < 1e290)) {
+    return slerpPower(normalize(a), normalize(b), t);
+  }
   return multiply(pow(multiply(b, inverse(a)), t), a);
 }
 
@@ -160,7 +175,12 @@ export function nlerp(a: Quat, b: Quat, t: number): Quat {
   const x = s * a.x + k * b.x;
   const y = s * a.y + k * b.y;
   const z = s * a.z + k * b.z;
-  const n = Math.sqrt(w * w + x * x + y * y + z * z);
-  if (!(n > 0)) return a;
-  return { w: w / n, x: x / n, y: y / n, z: z / n };
+  const n2 = w * w + x * x + y * y + z * z;
+  if (n2 > 1e-290 && n2 < 1e290) {
+    const n = Math.sqrt(n2);
+    return { w: w / n, x: x / n, y: y / n, z: z / n };
+  }
+  const m = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
+  if (m === 0 || !Number.isFinite(m)) return m === 0 ? a : nlerp(normalize(a), normalize(b), t);
+  return normalize({ w, x, y, z });
 }

@@ -48,12 +48,36 @@ export function multiply(p: Quat, q: Quat): Quat {
   const f = q.x;
   const g = q.y;
   const h = q.z;
+  const w = a * e - b * f - c * g - d * h;
+  const x = a * f + b * e + c * h - d * g;
+  const y = a * g - b * h + c * e + d * f;
+  const z = a * h + b * g - c * f + d * e;
+  // NaN from finite input means ∞ - ∞ (components beyond ~1e154): redo it rescaled.
+  if (w !== w || x !== x || y !== y || z !== z) return rescaled(p, q, multiply);
+  return { w, x, y, z };
+}
+
+/**
+ * `op(p, q)` for a bilinear `op`, computed as `op(p/m, q/n) · m n` so that intermediate products
+ * cannot overflow into `∞ - ∞ = NaN`. The result may still be ±Infinity where the true value is.
+ */
+function rescaled(p: Quat, q: Quat, op: (p: Quat, q: Quat) => Quat): Quat {
+  const m = maxAbs4(p);
+  const n = maxAbs4(q);
+  if (!Number.isFinite(m) || !Number.isFinite(n)) return nanQuat();
+  if (m === 0 || n === 0) return { w: 0, x: 0, y: 0, z: 0 };
+  const r = op(scale(p, 1 / m), scale(q, 1 / n));
+  const k = m * n;
   return {
-    w: a * e - b * f - c * g - d * h,
-    x: a * f + b * e + c * h - d * g,
-    y: a * g - b * h + c * e + d * f,
-    z: a * h + b * g - c * f + d * e,
+    w: mulKeepZero(r.w, k),
+    x: mulKeepZero(r.x, k),
+    y: mulKeepZero(r.y, k),
+    z: mulKeepZero(r.z, k),
   };
+}
+
+function nanQuat(): Quat {
+  return { w: NaN, x: NaN, y: NaN, z: NaN };
 }
 
 /** The conjugate `q* = w - x i - y j - z k`; for a unit quaternion it is the inverse rotation. */
@@ -89,7 +113,16 @@ export function normSquared(q: Quat): number {
 
 /** The 4D dot product `p · q = S(p q*)`; for unit quaternions it is `cos Ω` of the arc between them. */
 export function dot(p: Quat, q: Quat): number {
-  return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z;
+  const d = p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z;
+  if (d === d) return d;
+  // ∞ - ∞ from huge finite components: rescale.
+  const m = maxAbs4(p);
+  const n = maxAbs4(q);
+  if (!Number.isFinite(m) || !Number.isFinite(n)) return NaN;
+  const k = m * n;
+  const s =
+    (p.w / m) * (q.w / n) + (p.x / m) * (q.x / n) + (p.y / m) * (q.y / n) + (p.z / m) * (q.z / n);
+  return mulKeepZero(s, k);
 }
 
 function zeroError(fn: string): RangeError {
@@ -222,8 +255,14 @@ export function pow(q: Quat, t: number): Quat {
   }
   const theta = Math.atan2(r, q.w);
   const u = unitOf(q.x, q.y, q.z, r);
-  const s = nt * Math.sin(t * theta);
-  return { w: nt * Math.cos(t * theta), x: u.x * s, y: u.y * s, z: u.z * s };
+  // Keep exact zeros when |q|^t overflows, so ∞ · 0 never becomes NaN.
+  const s = mulKeepZero(Math.sin(t * theta), nt);
+  return {
+    w: mulKeepZero(Math.cos(t * theta), nt),
+    x: mulKeepZero(u.x, s),
+    y: mulKeepZero(u.y, s),
+    z: mulKeepZero(u.z, s),
+  };
 }
 
 /** The pure quaternion `0 + v_x i + v_y j + v_z k` (the paper's embedding of a vector). */
@@ -351,11 +390,22 @@ export function rotateVector(q: Quat, v: Vec3): Vec3 {
   const s = w * w - (x * x + y * y + z * z);
   const d = 2 * (x * vx + y * vy + z * vz);
   const c = 2 * w;
-  return {
-    x: s * vx + d * x + c * (y * vz - z * vy),
-    y: s * vy + d * y + c * (z * vx - x * vz),
-    z: s * vz + d * z + c * (x * vy - y * vx),
-  };
+  const rx = s * vx + d * x + c * (y * vz - z * vy);
+  const ry = s * vy + d * y + c * (z * vx - x * vz);
+  const rz = s * vz + d * z + c * (x * vy - y * vx);
+  if (rx !== rx || ry !== ry || rz !== rz) return rotateRescaled(q, v);
+  return { x: rx, y: ry, z: rz };
+}
+
+/** {@link rotateVector} for components so large that `∞ - ∞` appeared: rotate rescaled, then scale. */
+function rotateRescaled(q: Quat, v: Vec3): Vec3 {
+  const m = maxAbs4(q);
+  const n = Math.max(Math.abs(v.x), Math.abs(v.y), Math.abs(v.z));
+  if (!Number.isFinite(m) || !Number.isFinite(n)) return { x: NaN, y: NaN, z: NaN };
+  if (m === 0 || n === 0) return { x: 0, y: 0, z: 0 };
+  const r = rotateVector(scale(q, 1 / m), { x: v.x / n, y: v.y / n, z: v.z / n });
+  const k = m * m * n;
+  return { x: mulKeepZero(r.x, k), y: mulKeepZero(r.y, k), z: mulKeepZero(r.z, k) };
 }
 
 /**
