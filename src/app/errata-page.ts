@@ -1,18 +1,189 @@
 /**
- * PLACEHOLDER for the errata page (`#/errata`). The equation-panel work owns this file and replaces
- * it; the shell only relies on `mountErrata(host) -> { dispose() }`.
+ * The errata page (`#/errata`): every entry of ERRATA.md in the paper's order, each with what the
+ * paper prints and the correct form (both in KaTeX), one sentence on why, and a deep link into the
+ * lesson that shows it live on a case where the difference is visible.
+ * `#/errata?entry=E6` scrolls to and highlights one entry (the equation panels link here).
  */
+import { ERRATA, deepLink, type ErratumEntry, type ErratumKind } from '../equations';
+import { lessons } from '../lessons/registry';
+import { renderTex } from '../ui/katex';
+import { parseHash } from '../ui/url-state';
+import { el } from './dom';
+import './errata-page.css';
+
+const KIND_LABEL: Record<ErratumKind, string> = {
+  wrong: 'Wrong',
+  typo: 'Typo',
+  precondition: 'Needs a precondition',
+  matlab: 'MATLAB example',
+};
+
+/** Panel labels for the "see it live" link, by EquationView id. */
+const EQUATION_LABEL: Record<string, string> = {
+  def201: 'Def 2.0.1',
+  table1: 'Table 1',
+  eq1: 'Eq 1',
+  thm211: 'Thm 2.1.1',
+  eq2: 'Eq 2',
+  eq3: 'Eq 3',
+  eq4: 'Eq 4',
+  thm221: 'Thm 2.2.1',
+  thm222: 'Thm 2.2.2',
+  's31-rx': '§3.1 R_x',
+  's31-ry': '§3.1 R_y',
+  's31-rz': '§3.1 R_z',
+  's31-axis-angle': '§3.1 axis–angle quaternion',
+  's32-r': '§3.2 R',
+  's41-r': '§4.1 R',
+  's41-lock': '§4.1 R at β = π/2',
+  eq5: 'Eq 5',
+  eq6: 'Eq 6',
+};
+
+/** Splits TeX at its top-level `\text{…}` groups: prose becomes HTML text so that it wraps. */
+export function splitProse(tex: string): { prose: boolean; text: string }[] {
+  const out: { prose: boolean; text: string }[] = [];
+  let i = 0;
+  let mathStart = 0;
+  const pushMath = (end: number) => {
+    const t = tex.slice(mathStart, end).trim();
+    if (t && !/^(\\[ ,;:!]|\\quad|\\qquad|\s)*$/.test(t)) out.push({ prose: false, text: t });
+  };
+  let level = 0;
+  while (i < tex.length) {
+    const ch = tex[i];
+    if (ch === '\\' && tex[i + 1] !== undefined && '{}'.includes(tex[i + 1] as string)) {
+      i += 2;
+    } else if (ch === '{' || ch === '}') {
+      level += ch === '{' ? 1 : -1;
+      i += 1;
+    } else if (level === 0 && tex.startsWith('\\text{', i)) {
+      let depth = 1;
+      let j = i + 6;
+      while (j < tex.length && depth > 0) {
+        if (tex[j] === '{') depth += 1;
+        else if (tex[j] === '}') depth -= 1;
+        j += 1;
+      }
+      pushMath(i);
+      out.push({ prose: true, text: tex.slice(i + 6, j - 1) });
+      i = j;
+      mathStart = j;
+    } else i += 1;
+  }
+  pushMath(tex.length);
+  return out;
+}
+
+function math(tex: string): HTMLElement {
+  const box = el('div', { className: 'errata-math' });
+  const parts = splitProse(tex);
+  if (!parts.some((p) => p.prose)) {
+    box.innerHTML = renderTex(tex);
+    return box;
+  }
+  // Prose with inline mathematics: reads as a sentence and wraps on narrow screens.
+  const line = el('p', { className: 'errata-prose' });
+  parts.forEach((part, n) => {
+    const text = part.prose ? part.text.trim() : part.text;
+    if (n > 0 && !(part.prose && /^[,.;:)]/.test(text))) line.append(' ');
+    if (part.prose) line.append(text);
+    else {
+      const span = el('span');
+      span.innerHTML = renderTex(part.text, { inline: true });
+      line.append(span);
+    }
+  });
+  box.append(line);
+  return box;
+}
+
+function entryCard(entry: ErratumEntry): HTMLElement {
+  const lesson = lessons.find((l) => l.id === entry.link.lesson);
+  const href = deepLink(entry.link);
+  const where = entry.link.equation ? EQUATION_LABEL[entry.link.equation] : undefined;
+  const linkText = `See it live: ${lesson ? `${lesson.title} (${lesson.section})` : entry.link.lesson}${where ? `, ${where}` : ''}${entry.link.printed ? ', as printed' : ''} →`;
+  const card = el(
+    'article',
+    {
+      className: `erratum erratum-${entry.kind}`,
+      attrs: {
+        id: `erratum-${entry.id}`,
+        'aria-labelledby': `erratum-${entry.id}-title`,
+        tabindex: '-1',
+      },
+    },
+    el(
+      'h2',
+      { className: 'erratum-title', attrs: { id: `erratum-${entry.id}-title` } },
+      el('span', { className: 'erratum-id', text: entry.id }),
+      ' ',
+      el('span', { text: entry.where }),
+      ' ',
+      el('span', { className: `erratum-kind kind-${entry.kind}`, text: KIND_LABEL[entry.kind] }),
+    ),
+    el(
+      'div',
+      { className: 'erratum-forms' },
+      el(
+        'div',
+        { className: 'erratum-form erratum-printed' },
+        el('p', {
+          className: 'erratum-form-label',
+          text: entry.kind === 'precondition' ? 'The paper says' : '✗ The paper prints',
+        }),
+        math(entry.printed),
+      ),
+      el(
+        'div',
+        { className: 'erratum-form erratum-correct' },
+        el('p', {
+          className: 'erratum-form-label',
+          text: entry.kind === 'precondition' ? '✓ What it needs' : '✓ Correct',
+        }),
+        math(entry.correct),
+      ),
+    ),
+    el('p', { className: 'erratum-why', text: entry.why }),
+    el('p', { className: 'erratum-link' }, el('a', { attrs: { href }, text: linkText })),
+  );
+  return card;
+}
+
 export function mountErrata(host: HTMLElement): { dispose(): void } {
-  const section = document.createElement('section');
-  section.className = 'errata-page';
-  const h1 = document.createElement('h1');
-  h1.textContent = 'Errata: what the paper gets wrong';
-  h1.tabIndex = -1;
-  const p = document.createElement('p');
-  p.setAttribute('role', 'status');
-  p.textContent = 'Loading the list of corrections…';
-  section.append(h1, p);
+  const counts = ERRATA.reduce<Record<ErratumKind, number>>(
+    (acc, e) => ({ ...acc, [e.kind]: acc[e.kind] + 1 }),
+    { wrong: 0, typo: 0, precondition: 0, matlab: 0 },
+  );
+  const section = el(
+    'section',
+    { className: 'errata-page', attrs: { 'aria-labelledby': 'errata-title' } },
+    el('h1', {
+      attrs: { id: 'errata-title', tabindex: '-1' },
+      text: 'Errata: what the paper gets wrong',
+    }),
+    el('p', {
+      className: 'errata-intro',
+      text: `Turner (2017) has about 25 misprints and mistakes. Each was checked numerically against an independent implementation. The lessons show the correct form, say what the paper printed, and prove the correction live; every link below opens a lesson on numbers where the difference shows. In the paper's order: ${counts.wrong} errors, ${counts.typo} typos, ${counts.precondition} statements that need a precondition, and ${counts.matlab} notes on the MATLAB example.`,
+    }),
+  );
+  const list = el('div', { className: 'errata-list' });
+  for (const entry of ERRATA) list.append(entryCard(entry));
+  section.append(list);
   host.append(section);
+
+  const wanted = parseHash(location.hash).params.get('entry');
+  if (wanted) {
+    const target = section.querySelector<HTMLElement>(`#erratum-${CSS.escape(wanted)}`);
+    if (target) {
+      target.classList.add('is-target');
+      requestAnimationFrame(() => {
+        target.scrollIntoView({ block: 'start' });
+        target.focus({ preventScroll: true });
+      });
+    }
+  }
+
   return {
     dispose() {
       section.remove();

@@ -211,3 +211,25 @@ export function degrees(rad: number): number {
 export function angleTex(rad: number, digits = DEFAULT_DIGITS): string {
   return `${num(degrees(rad), digits)}^\\circ`;
 }
+
+/**
+ * A quaternion as plain text for a text field, `0.7071 + 0i − 0.7071j + 1k`: at most `decimals`
+ * decimal places with trailing zeros dropped, the proper minus sign, and every unit present, so
+ * that `parseQuaternion` reads it back.
+ */
+export function quatPlain(q: Quat, decimals = 4): string {
+  const one = (x: number): string => {
+    const r = Number(x.toFixed(decimals));
+    return String(Math.abs(r) < ZERO_BELOW ? 0 : Math.abs(r));
+  };
+  const sign = (x: number): boolean => Number(x.toFixed(decimals)) < 0;
+  let out = (sign(q.w) ? MINUS : '') + one(q.w);
+  for (const [x, u] of [
+    [q.x, 'i'],
+    [q.y, 'j'],
+    [q.z, 'k'],
+  ] as const) {
+    out += `${sign(x) ? ` ${MINUS} ` : ' + '}${one(x)}${u}`;
+  }
+  return out;
+}

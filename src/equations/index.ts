@@ -18,6 +18,7 @@ export {
   printsNegative,
   pureTex,
   quatParen,
+  quatPlain,
   quatTex,
   residualText,
   term,

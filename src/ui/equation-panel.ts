@@ -1,0 +1,546 @@
+/**
+ * Live equation panels: one of the paper's equations rendered with KaTeX, with the scene's numbers
+ * substituted, a live check, and, where ERRATA.md lists the equation, the paper's printed form one
+ * switch away.
+ *
+ * ## Declaring a lesson's panels (`src/lessons/<id>/equations.ts`)
+ *
+ * ```ts
+ * import { eq2, eq3, eq4, type EquationView } from '../../equations';
+ * import type { State } from './state';
+ *
+ * // One line per panel, in the paper's order.
+ * export const panels = (s: State): EquationView[] => [eq2(s.q, s.r), eq3(s.q, s.r), eq4(s.q, s.r)];
+ * ```
+ *
+ * and in the lesson's `index.ts`:
+ *
+ * ```ts
+ * const equations = mountEquationPanels(slots.text, panels, state, { url });
+ * // after every state change:
+ * equations.update(state);
+ * // in dispose():
+ * equations.dispose();
+ * ```
+ *
+ * Passing `url` makes deep links work: `#/<lesson>?…&eq=eq3&printed=1` scrolls to the Eq 3 panel
+ * and opens it in "show as printed" (the errata page links this way). A panel can also be placed on
+ * its own with {@link createEquationPanel}, e.g. a key panel in `slots.keyPanels`.
+ *
+ * ## What a panel does
+ * - Renders with KaTeX (`output: 'htmlAndMathml'`, so screen readers get MathML) only when the TeX
+ *   string changed. When only the numbers changed it rewrites those numbers in place, in both the
+ *   HTML and the MathML, which keeps a slider drag far under the 2 ms budget; any other change is a
+ *   full KaTeX render.
+ * - Shows the paper's label (Eq 3, Table 1, §3.2 R, …), a Symbolic / Numbers toggle, and a
+ *   "Copy TeX" button that copies the TeX on screen.
+ * - Shows the check line: `✓ holds (|lhs − rhs| = 2.2e−16)` in green or `✗ fails by 0.73` in
+ *   vermillion (#D55E00), always with its symbol.
+ * - For an erratum: a note "The paper prints …" and a "Show as printed" switch (aria-pressed) that
+ *   renders the printed form with the same live numbers and its failing residual.
+ * - Panels scrolled out of view defer their KaTeX work to idle time.
+ */
+import type { EquationForm, EquationView } from '../equations';
+import { renderTex } from './katex';
+import {
+  SLOT_ATTRIBUTE,
+  changedSlots,
+  checkLine,
+  prepareTex,
+  type PreparedTex,
+} from './panel-model';
+import { boolParam, type ParamSpec, type UrlState } from './url-state';
+import './equation-panel.css';
+
+export type PanelMode = 'symbolic' | 'substituted';
+
+export interface PanelOptions {
+  /** Start with the symbolic form or with the numbers substituted (default: numbers). */
+  readonly mode?: PanelMode;
+  /** Start in "show as printed" (only for equations with an erratum). */
+  readonly printed?: boolean;
+  /** Called when the student toggles the form or "show as printed". */
+  readonly onChange?: (state: { mode: PanelMode; printed: boolean }) => void;
+}
+
+export interface EquationPanel {
+  readonly element: HTMLElement;
+  readonly id: string;
+  /** Shows a new view of the same equation (the lesson's state changed). */
+  update(view: EquationView): void;
+  setMode(mode: PanelMode): void;
+  /** Shows the paper's printed form (no-op without an erratum). */
+  setPrinted(printed: boolean): void;
+  readonly mode: PanelMode;
+  readonly printed: boolean;
+  /** The TeX on screen now (what "Copy TeX" copies). */
+  readonly tex: string;
+  /** Full KaTeX renders so far (in-place number updates are not counted). */
+  readonly renders: number;
+  dispose(): void;
+}
+
+let panelSerial = 0;
+
+function make<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  className: string,
+  text?: string,
+): HTMLElementTagNameMap[K] {
+  const node = document.createElement(tag);
+  node.className = className;
+  if (text !== undefined) node.textContent = text;
+  return node;
+}
+
+function toggleButton(label: string, pressed: boolean): HTMLButtonElement {
+  const b = make('button', 'eqp-toggle', label);
+  b.type = 'button';
+  b.setAttribute('aria-pressed', String(pressed));
+  return b;
+}
+
+/** The math area: renders TeX with KaTeX, or patches the numbers when only they changed. */
+class MathArea {
+  readonly element: HTMLElement;
+  private prepared: PreparedTex | null = null;
+  private tex = '';
+  private htmlSlots: (Element | null)[] = [];
+  private mathmlSlots: (Element | null)[] | null = null;
+  private annotation: Element | null = null;
+  renders = 0;
+
+  constructor(className: string) {
+    this.element = make('div', className);
+  }
+
+  get current(): string {
+    return this.tex;
+  }
+
+  show(tex: string): void {
+    if (tex === this.tex) return;
+    const next = prepareTex(tex);
+    const prev = this.prepared;
+    if (prev && prev.shape === next.shape && this.patch(prev, next)) {
+      this.prepared = next;
+      this.tex = tex;
+      if (this.annotation) this.annotation.textContent = tex;
+      return;
+    }
+    this.element.innerHTML = renderTex(next.marked);
+    this.renders += 1;
+    this.prepared = next;
+    this.tex = tex;
+    this.index(next);
+  }
+
+  /** Finds the DOM nodes of each live number after a full render. */
+  private index(p: PreparedTex): void {
+    const root = this.element;
+    this.htmlSlots = p.values.map(() => null);
+    for (const node of Array.from(root.querySelectorAll(`[${SLOT_ATTRIBUTE}]`))) {
+      const i = Number(node.getAttribute(SLOT_ATTRIBUTE));
+      // A slot is patchable when KaTeX drew the number as a single text run.
+      const inner = node.childElementCount === 1 ? node.firstElementChild : null;
+      if (inner && inner.childElementCount === 0 && inner.textContent === p.values[i])
+        this.htmlSlots[i] = inner;
+    }
+    // In MathML every decimal number is one of ours (symbolic digits have no point), in TeX order.
+    const mns = Array.from(root.querySelectorAll('.katex-mathml mn')).filter((n) =>
+      n.textContent?.includes('.'),
+    );
+    this.mathmlSlots =
+      mns.length === p.values.length && mns.every((n, i) => n.textContent === p.values[i])
+        ? mns
+        : null;
+    this.annotation = root.querySelector('.katex-mathml annotation');
+    // Copying from the MathML annotation should give the clean TeX, not the slot markers.
+    if (this.annotation) this.annotation.textContent = this.tex;
+  }
+
+  private patch(prev: PreparedTex, next: PreparedTex): boolean {
+    const changed = changedSlots(prev, next);
+    const math = this.mathmlSlots;
+    if (!math) return false;
+    for (const i of changed) if (!this.htmlSlots[i] || !math[i]) return false;
+    for (const i of changed) {
+      const value = next.values[i] as string;
+      (this.htmlSlots[i] as Element).textContent = value;
+      (math[i] as Element).textContent = value;
+    }
+    return true;
+  }
+}
+
+/** Runs `work` when the browser is idle (or soon, where requestIdleCallback is missing). */
+function whenIdle(work: () => void): () => void {
+  if (typeof requestIdleCallback === 'function') {
+    const handle = requestIdleCallback(work, { timeout: 300 });
+    return () => cancelIdleCallback(handle);
+  }
+  const handle = setTimeout(work, 50);
+  return () => clearTimeout(handle);
+}
+
+/**
+ * Creates one equation panel in `host` (appended). See the module documentation for what it shows.
+ */
+export function createEquationPanel(
+  host: HTMLElement,
+  initial: EquationView,
+  options: PanelOptions = {},
+): EquationPanel {
+  panelSerial += 1;
+  const uid = `eqp-${panelSerial}`;
+  let view = initial;
+  let mode: PanelMode = options.mode ?? 'substituted';
+  let printed = Boolean(options.printed && initial.erratum);
+
+  const root = make('figure', 'eqp');
+  root.dataset.eq = view.id;
+  root.setAttribute('aria-labelledby', `${uid}-label`);
+
+  const head = make('figcaption', 'eqp-head');
+  const label = make('span', 'eqp-label', view.label);
+  label.id = `${uid}-label`;
+  const title = make('span', 'eqp-title', view.title);
+  const printedBadge = make('span', 'eqp-badge', 'as printed: wrong');
+  const tools = make('div', 'eqp-tools');
+  const modeGroup = make('div', 'eqp-mode');
+  modeGroup.setAttribute('role', 'group');
+  modeGroup.setAttribute('aria-label', `${view.label}: form`);
+  const symbolicButton = toggleButton('Symbolic', mode === 'symbolic');
+  const numbersButton = toggleButton('Numbers', mode === 'substituted');
+  modeGroup.append(symbolicButton, numbersButton);
+  const copyButton = make('button', 'eqp-copy', 'Copy TeX');
+  copyButton.type = 'button';
+  copyButton.setAttribute('aria-label', `Copy the TeX of ${view.label}`);
+  tools.append(modeGroup, copyButton);
+  head.append(label, ' ', title, printedBadge, tools);
+
+  const math = new MathArea('eqp-math');
+  const check = make('p', 'eqp-check');
+  const status = make('span', 'eqp-sr');
+  status.setAttribute('role', 'status');
+  const notes = make('ul', 'eqp-notes');
+  const erratum = make('div', 'eqp-erratum');
+  const erratumText = make('p', 'eqp-erratum-text');
+  const printedButton = toggleButton('Show as printed', printed);
+  printedButton.classList.add('eqp-printed-toggle');
+  erratum.append(erratumText, printedButton);
+
+  root.append(head, math.element, check, notes, erratum, status);
+  host.append(root);
+
+  let lastCheck = '';
+  let lastStatus = '';
+  let lastNotes = '';
+  let lastErratum = '';
+  let copyTimer: ReturnType<typeof setTimeout> | null = null;
+  let cancelIdle: (() => void) | null = null;
+  let visible = true;
+  let pending = false;
+
+  const form = (): EquationForm => (printed && view.erratum ? view.erratum.printed : view);
+  const texNow = (): string => (mode === 'symbolic' ? form().symbolic : form().substituted);
+
+  const renderMath = (): void => {
+    pending = false;
+    math.show(texNow());
+  };
+
+  const paint = (): void => {
+    const f = form();
+    root.classList.toggle('is-printed', printed);
+    root.dataset.mode = mode;
+    printedBadge.hidden = !printed;
+    if (visible) {
+      cancelIdle?.();
+      cancelIdle = null;
+      renderMath();
+    } else if (!pending) {
+      pending = true;
+      cancelIdle = whenIdle(() => {
+        cancelIdle = null;
+        if (pending) renderMath();
+      });
+    }
+
+    const line = checkLine(f.check);
+    if (line.text !== lastCheck) {
+      check.textContent = line.text;
+      check.dataset.status = line.status;
+      lastCheck = line.text;
+    }
+    // Announce only a change of verdict, not every new residual while a slider moves.
+    const verdict = `${view.label}${printed ? ' as printed' : ''}: ${line.status === 'holds' ? 'holds' : line.status === 'fails' ? 'fails' : 'does not apply'}`;
+    if (verdict !== lastStatus) {
+      if (lastStatus) status.textContent = verdict;
+      lastStatus = verdict;
+    }
+
+    const noteKey = (view.notes ?? []).join('\n');
+    if (noteKey !== lastNotes) {
+      notes.replaceChildren(...(view.notes ?? []).map((n) => make('li', '', n)));
+      notes.hidden = noteKey === '';
+      lastNotes = noteKey;
+    }
+
+    const e = view.erratum;
+    const erratumKey = e ? `${e.id}|${e.printedNote}|${printed}` : '';
+    if (erratumKey !== lastErratum) {
+      erratum.hidden = !e;
+      if (e) {
+        const entry = make('a', 'eqp-erratum-link', e.id);
+        entry.href = `#/errata?entry=${e.id}`;
+        entry.setAttribute('aria-label', `Erratum ${e.id} on the errata page`);
+        if (printed) {
+          erratumText.replaceChildren(
+            'Shown as the paper prints it (',
+            entry,
+            '); the check shows it failing for these numbers.',
+          );
+        } else {
+          const tex = make('span', 'eqp-erratum-tex');
+          tex.innerHTML = renderTex(e.printedNote, { inline: true });
+          erratumText.replaceChildren(
+            'The paper prints ',
+            tex,
+            ' (',
+            entry,
+            '); the form above is corrected.',
+          );
+        }
+      }
+      printedButton.setAttribute('aria-pressed', String(printed));
+      printedButton.textContent = printed ? 'Show corrected' : 'Show as printed';
+      lastErratum = erratumKey;
+    }
+  };
+
+  const changed = (): void => {
+    symbolicButton.setAttribute('aria-pressed', String(mode === 'symbolic'));
+    numbersButton.setAttribute('aria-pressed', String(mode === 'substituted'));
+    paint();
+    options.onChange?.({ mode, printed });
+  };
+
+  symbolicButton.addEventListener('click', () => {
+    if (mode === 'symbolic') return;
+    mode = 'symbolic';
+    changed();
+  });
+  numbersButton.addEventListener('click', () => {
+    if (mode === 'substituted') return;
+    mode = 'substituted';
+    changed();
+  });
+  printedButton.addEventListener('click', () => {
+    if (!view.erratum) return;
+    printed = !printed;
+    changed();
+  });
+  copyButton.addEventListener('click', () => {
+    const tex = texNow();
+    const done = (ok: boolean) => {
+      copyButton.textContent = ok ? 'Copied ✓' : 'Copy failed';
+      status.textContent = ok
+        ? `TeX of ${view.label} copied`
+        : 'Could not copy: your browser blocked the clipboard';
+      if (copyTimer !== null) clearTimeout(copyTimer);
+      copyTimer = setTimeout(() => {
+        copyButton.textContent = 'Copy TeX';
+        copyTimer = null;
+      }, 1500);
+    };
+    copyText(tex).then(done, () => done(false));
+  });
+
+  let observer: IntersectionObserver | null = null;
+  if (typeof IntersectionObserver === 'function') {
+    observer = new IntersectionObserver(
+      (entries) => {
+        for (const entry of entries) {
+          visible = entry.isIntersecting;
+          if (visible && pending) {
+            cancelIdle?.();
+            cancelIdle = null;
+            renderMath();
+          }
+        }
+      },
+      { rootMargin: '200px 0px' },
+    );
+    observer.observe(root);
+  }
+
+  paint();
+
+  return {
+    element: root,
+    get id() {
+      return view.id;
+    },
+    update(next) {
+      view = next;
+      if (!view.erratum) printed = false;
+      if (label.textContent !== view.label) label.textContent = view.label;
+      if (title.textContent !== view.title) title.textContent = view.title;
+      root.dataset.eq = view.id;
+      paint();
+    },
+    setMode(next) {
+      if (next === mode) return;
+      mode = next;
+      changed();
+    },
+    setPrinted(next) {
+      const value = next && Boolean(view.erratum);
+      if (value === printed) return;
+      printed = value;
+      changed();
+    },
+    get mode() {
+      return mode;
+    },
+    get printed() {
+      return printed;
+    },
+    get tex() {
+      return texNow();
+    },
+    get renders() {
+      return math.renders;
+    },
+    dispose() {
+      observer?.disconnect();
+      cancelIdle?.();
+      if (copyTimer !== null) clearTimeout(copyTimer);
+      root.remove();
+    },
+  };
+}
+
+async function copyText(text: string): Promise<boolean> {
+  try {
+    if (navigator.clipboard?.writeText) {
+      await navigator.clipboard.writeText(text);
+      return true;
+    }
+  } catch {
+    // Fall through to the selection-based copy (insecure contexts, denied permission).
+  }
+  const area = document.createElement('textarea');
+  area.value = text;
+  area.setAttribute('readonly', '');
+  area.style.position = 'fixed';
+  area.style.opacity = '0';
+  document.body.append(area);
+  area.select();
+  let ok = false;
+  try {
+    ok = document.execCommand('copy');
+  } catch {
+    ok = false;
+  }
+  area.remove();
+  return ok;
+}
+
+/** The deep-link params every lesson with panels understands: `eq=<panel id>` and `printed=1`. */
+export const panelLinkSchema = {
+  eq: {
+    default: '',
+    parse: (raw: string) => (/^[a-z0-9-]{1,40}$/.test(raw) ? raw : undefined),
+    format: (value: string) => value,
+    expects: 'an equation id such as eq3',
+  } satisfies ParamSpec<string>,
+  printed: boolParam(false),
+};
+
+export interface EquationPanels<S> {
+  /** Rebuilds every view from the new state and updates the panels (cheap when nothing changed). */
+  update(state: S): void;
+  /** The panel showing equation `id`, if any. */
+  panel(id: string): EquationPanel | undefined;
+  readonly panels: readonly EquationPanel[];
+  dispose(): void;
+}
+
+export interface PanelsOptions extends Omit<PanelOptions, 'printed'> {
+  /** The lesson's URL state: reads the deep-link params `eq` and `printed`. */
+  readonly url?: UrlState;
+}
+
+/**
+ * Mounts one panel per view that `build(state)` returns, in order, inside `host`; `update(state)`
+ * rebuilds the views and updates the panels in place. See the module documentation for an example.
+ */
+export function mountEquationPanels<S>(
+  host: HTMLElement,
+  build: (state: S) => readonly EquationView[],
+  state: S,
+  options: PanelsOptions = {},
+): EquationPanels<S> {
+  const link = options.url ? options.url.read(panelLinkSchema) : { eq: '', printed: false };
+  const container = make('div', 'eqp-group');
+  host.append(container);
+  const byId = new Map<string, EquationPanel>();
+  let order: EquationPanel[] = [];
+
+  const sync = (views: readonly EquationView[], first: boolean): void => {
+    const next: EquationPanel[] = [];
+    const seen = new Set<string>();
+    for (const view of views) {
+      seen.add(view.id);
+      let panel = byId.get(view.id);
+      if (panel) panel.update(view);
+      else {
+        panel = createEquationPanel(container, view, {
+          ...options,
+          printed: first && link.printed && link.eq === view.id,
+        });
+        byId.set(view.id, panel);
+      }
+      next.push(panel);
+    }
+    for (const [id, panel] of byId) {
+      if (!seen.has(id)) {
+        panel.dispose();
+        byId.delete(id);
+      }
+    }
+    // Keep DOM order equal to the views' order (the paper's order).
+    next.forEach((panel, i) => {
+      if (container.children[i] !== panel.element)
+        container.insertBefore(panel.element, container.children[i] ?? null);
+    });
+    order = next;
+  };
+
+  sync(build(state), true);
+  if (link.eq) {
+    const target = byId.get(link.eq);
+    if (target) {
+      target.element.classList.add('is-linked');
+      // After layout, so that the shell's own scroll-to-top on navigation has happened.
+      requestAnimationFrame(() => target.element.scrollIntoView({ block: 'center' }));
+    }
+  }
+
+  return {
+    update(next) {
+      sync(build(next), false);
+    },
+    panel: (id) => byId.get(id),
+    get panels() {
+      return order;
+    },
+    dispose() {
+      for (const panel of byId.values()) panel.dispose();
+      byId.clear();
+      container.remove();
+    },
+  };
+}

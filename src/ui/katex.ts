@@ -1,0 +1,40 @@
+/**
+ * The one module that imports KaTeX and its CSS. Only lesson and errata chunks import it (through
+ * equation-panel.ts or directly), so the home page never downloads KaTeX.
+ *
+ * Output is always `htmlAndMathml`: the HTML is drawn, the MathML is what screen readers read.
+ */
+import katex from 'katex';
+import 'katex/dist/katex.min.css';
+
+/**
+ * KaTeX options shared by every render. `trust` admits only `\htmlData`, which the equation panel
+ * uses to tag live numbers so that it can update them in place; `strict` silences the warning
+ * that `\htmlData` is an HTML extension, and keeps every other warning.
+ */
+const BASE = {
+  output: 'htmlAndMathml',
+  throwOnError: false,
+  errorColor: '#D55E00',
+  trust: (context: { command: string }) => context.command === '\\htmlData',
+  strict: (errorCode: string) => (errorCode === 'htmlExtension' ? 'ignore' : 'warn'),
+} as const;
+
+/** Renders TeX to an HTML string (display style unless `inline`). Never throws: errors show in vermillion. */
+export function renderTex(tex: string, options: { inline?: boolean } = {}): string {
+  return katex.renderToString(tex, { ...BASE, displayMode: !options.inline });
+}
+
+/** Renders TeX into `element`, replacing its content. */
+export function renderTexInto(
+  element: HTMLElement,
+  tex: string,
+  options: { inline?: boolean } = {},
+): void {
+  element.innerHTML = renderTex(tex, options);
+}
+
+/** Throws KaTeX's ParseError for TeX it cannot parse (for tests and build-time checks). */
+export function assertTex(tex: string): void {
+  katex.renderToString(tex, { ...BASE, throwOnError: true, displayMode: true });
+}
