@@ -1,0 +1,124 @@
+/**
+ * A labelled text field for an axis `x, y, z` (commas or spaces). Bad input shows a message under
+ * the field (`aria-invalid`, `aria-describedby`) and keeps the last valid axis: the lesson never
+ * sees NaN or the zero vector.
+ */
+import type { Vec3 } from '../../math';
+
+export interface AxisField {
+  readonly element: HTMLElement;
+  readonly input: HTMLInputElement;
+  readonly error: string | null;
+  set(value: Vec3): void;
+}
+
+let serial = 0;
+
+/** Parses `0, 0, 1`, `0 0 1` or `(0, 0, 1)`; returns an axis or the message to show. */
+export function parseAxis(text: string): { ok: true; value: Vec3 } | { ok: false; error: string } {
+  const body = text
+    .trim()
+    .replace(/^[([⟨<]\s*|\s*[)\]⟩>]$/g, '')
+    .replace(/\u2212/g, '-');
+  if (body === '')
+    return { ok: false, error: 'Type three numbers for the axis, for example 0, 0, 1.' };
+  const parts = body.split(/\s*[,;]\s*|\s+/).filter((p) => p !== '');
+  if (parts.length !== 3) {
+    return {
+      ok: false,
+      error: `An axis has three components; you typed ${parts.length}. Try 0, 0, 1.`,
+    };
+  }
+  const nums = parts.map((p) =>
+    /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(p) ? Number(p) : Number.NaN,
+  );
+  const bad = parts.find((_, i) => !Number.isFinite(nums[i]!));
+  if (bad !== undefined)
+    return {
+      ok: false,
+      error: `“${bad}” is not a number. Use digits, a point and a minus sign, like −0.5.`,
+    };
+  const [x, y, z] = nums as [number, number, number];
+  if (Math.max(Math.abs(x), Math.abs(y), Math.abs(z)) > 100) {
+    return {
+      ok: false,
+      error: 'Keep each component between −100 and 100 (only the direction matters).',
+    };
+  }
+  if (x === 0 && y === 0 && z === 0) {
+    return {
+      ok: false,
+      error:
+        'The zero vector has no direction, so it cannot be an axis. Make one component non-zero.',
+    };
+  }
+  return { ok: true, value: { x, y, z } };
+}
+
+const show = (v: Vec3): string =>
+  [v.x, v.y, v.z].map((c) => String(Number(c.toFixed(4))).replace(/^-/, '\u2212')).join(', ');
+
+export function createAxisField(options: {
+  label: string;
+  value: Vec3;
+  onChange: (value: Vec3) => void;
+}): AxisField {
+  serial += 1;
+  const id = `axis-field-${serial}`;
+  const element = document.createElement('div');
+  element.className = 'control control-axis';
+  const label = document.createElement('label');
+  label.htmlFor = id;
+  label.className = 'control-label';
+  label.textContent = options.label;
+  const input = document.createElement('input');
+  input.type = 'text';
+  input.id = id;
+  input.className = 'control-input';
+  input.autocomplete = 'off';
+  input.spellcheck = false;
+  const hint = document.createElement('p');
+  hint.id = `${id}-hint`;
+  hint.className = 'control-hint';
+  hint.textContent = 'three numbers x, y, z; normalised for you';
+  const error = document.createElement('p');
+  error.id = `${id}-error`;
+  error.className = 'control-error';
+  error.hidden = true;
+  input.setAttribute('aria-describedby', `${id}-hint`);
+  let message: string | null = null;
+
+  const set = (value: Vec3): void => {
+    input.value = show(value);
+    message = null;
+    input.removeAttribute('aria-invalid');
+    input.setAttribute('aria-describedby', `${id}-hint`);
+    error.hidden = true;
+  };
+  input.addEventListener('input', () => {
+    const parsed = parseAxis(input.value);
+    if (parsed.ok) {
+      message = null;
+      input.removeAttribute('aria-invalid');
+      input.setAttribute('aria-describedby', `${id}-hint`);
+      error.hidden = true;
+      options.onChange(parsed.value);
+    } else {
+      message = parsed.error;
+      input.setAttribute('aria-invalid', 'true');
+      input.setAttribute('aria-describedby', `${id}-hint ${id}-error`);
+      error.textContent = `${parsed.error} Still using the last valid axis.`;
+      error.hidden = false;
+    }
+  });
+  set(options.value);
+  element.append(label, input, hint, error);
+  return {
+    element,
+    input,
+    get error() {
+      return message;
+    },
+    set,
+  };
+}

@@ -1,0 +1,214 @@
+/**
+ * The §3 scene: a small airplane (asymmetric, so every orientation looks different) turned by the
+ * model's rotation, its body axes x′, y′, z′ (the columns of R), and the rotation's axis u with an
+ * arc for its angle. With −q applied the axis flips to −u and the arc becomes 2π − angle, while the
+ * airplane stays exactly where it was (E12).
+ */
+import * as THREE from 'three';
+import { createArrow, type Arrow } from '../../render/arrow';
+import { toThreeQuaternion } from '../../render/adapter';
+import { AXIS_COLORS, createLabel } from '../../render/axes';
+import type { Stage } from '../../render/stage';
+import type { Quat, Vec3 } from '../../math';
+
+export const MODEL_COLOR = '#E69F00';
+export const AXIS_U_COLOR = '#CC79A7';
+
+export interface EulerSceneView {
+  /** The quaternion applied to the model (q or −q). */
+  readonly applied: Quat;
+  /** The rotation axis of `applied` (unit), as `fromAxisAngle(axis, angle) = applied` exactly. */
+  readonly axis: Vec3;
+  /** Its angle, radians, in [0, 2π). */
+  readonly angle: number;
+}
+
+export interface EulerScene {
+  readonly model: THREE.Group;
+  update(view: EulerSceneView): void;
+  dispose(): void;
+}
+
+/** An airplane of boxes along +x (nose), wings along y, fin up along +z: about 1.4 units long. */
+export function createAirplane(track: <T extends { dispose(): void }>(r: T) => T): THREE.Group {
+  const group = new THREE.Group();
+  group.name = 'airplane';
+  const mat = (color: string, extra: THREE.MeshStandardMaterialParameters = {}) =>
+    track(new THREE.MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.05, ...extra }));
+  const body = mat(MODEL_COLOR);
+  const dark = mat('#b87c00');
+  const wing = mat('#f2c45a');
+  const glass = mat('#3b4a5c', { roughness: 0.25 });
+  const add = (
+    geometry: THREE.BufferGeometry,
+    material: THREE.Material,
+    x: number,
+    y: number,
+    z: number,
+  ) => {
+    const mesh = new THREE.Mesh(track(geometry), material);
+    mesh.position.set(x, y, z);
+    group.add(mesh);
+    return mesh;
+  };
+  add(new THREE.BoxGeometry(1.1, 0.2, 0.2), body, 0, 0, 0);
+  const nose = add(new THREE.ConeGeometry(0.1, 0.3, 20), dark, 0.7, 0, 0);
+  nose.rotation.z = -Math.PI / 2;
+  add(new THREE.BoxGeometry(0.32, 1.5, 0.04), wing, 0.08, 0, 0);
+  add(new THREE.BoxGeometry(0.18, 0.56, 0.035), wing, -0.48, 0, 0.02);
+  add(new THREE.BoxGeometry(0.22, 0.035, 0.32), dark, -0.47, 0, 0.24);
+  add(new THREE.BoxGeometry(0.22, 0.14, 0.09), glass, 0.28, 0, 0.13);
+  return group;
+}
+
+export function createEulerScene(stage: Stage): EulerScene {
+  const track = <T extends { dispose(): void }>(r: T): T => stage.track(r);
+  const root = new THREE.Group();
+  root.name = 'euler-matrices';
+  stage.scene.add(root);
+
+  const model = new THREE.Group();
+  model.name = 'model';
+  model.add(createAirplane(track));
+  root.add(model);
+
+  // The body axes: where R sends i, j, k (the columns of R), labelled so colour is not the only cue.
+  const bodyArrows: Arrow[] = [];
+  const bodyDirs = [
+    new THREE.Vector3(1, 0, 0),
+    new THREE.Vector3(0, 1, 0),
+    new THREE.Vector3(0, 0, 1),
+  ];
+  const names = ['x′', 'y′', 'z′'] as const;
+  const colors = [AXIS_COLORS.i, AXIS_COLORS.j, AXIS_COLORS.k];
+  for (let i = 0; i < 3; i++) {
+    const arrow = createArrow({ color: colors[i]!, radius: 0.02, opacity: 0.85 });
+    arrow.set(bodyDirs[i]!.clone().multiplyScalar(1.05));
+    model.add(arrow.object);
+    bodyArrows.push(arrow);
+    const tip = bodyDirs[i]!.clone().multiplyScalar(1.2);
+    model.add(
+      createLabel(names[i]!, [tip.x, tip.y, tip.z], { color: colors[i]!, className: 'body-label' }),
+    );
+  }
+
+  // The rotation axis u through the origin, both ways, and the arc of its angle.
+  const axisArrow = createArrow({ color: AXIS_U_COLOR, radius: 0.024 });
+  root.add(axisArrow.object);
+  const axisBackMaterial = track(
+    new THREE.MeshStandardMaterial({
+      color: AXIS_U_COLOR,
+      transparent: true,
+      opacity: 0.3,
+      depthWrite: false,
+    }),
+  );
+  const axisBack = new THREE.Mesh(
+    track(new THREE.CylinderGeometry(0.016, 0.016, 1, 12).translate(0, -0.5, 0)),
+    axisBackMaterial,
+  );
+  axisBack.scale.y = 1.4;
+  root.add(axisBack);
+  const axisLabel = createLabel('u', [0, 0, 0], { color: AXIS_U_COLOR, className: 'axis-u-label' });
+  root.add(axisLabel);
+
+  const arcMaterial = track(
+    new THREE.MeshStandardMaterial({ color: AXIS_U_COLOR, roughness: 0.5 }),
+  );
+  const arc = new THREE.Mesh(new THREE.BufferGeometry(), arcMaterial);
+  root.add(arc);
+  const arcHead = new THREE.Mesh(track(new THREE.ConeGeometry(0.045, 0.13, 16)), arcMaterial);
+  root.add(arcHead);
+  const angleLabel = createLabel('', [0, 0, 0], { color: AXIS_U_COLOR, className: 'angle-label' });
+  root.add(angleLabel);
+
+  const UP = new THREE.Vector3(0, 1, 0);
+  const u = new THREE.Vector3();
+  const p = new THREE.Vector3();
+  const w = new THREE.Vector3();
+  const tq = new THREE.Quaternion();
+  let arcKey = '';
+
+  const ARC_RADIUS = 0.5;
+  const ARC_CENTRE = 1.15;
+  const point = (t: number, out: THREE.Vector3): THREE.Vector3 =>
+    out
+      .copy(u)
+      .multiplyScalar(ARC_CENTRE)
+      .addScaledVector(p, ARC_RADIUS * Math.cos(t))
+      .addScaledVector(w, ARC_RADIUS * Math.sin(t));
+
+  const update = (view: EulerSceneView): void => {
+    toThreeQuaternion(view.applied, tq);
+    model.quaternion.copy(tq);
+
+    const small = view.angle < 1e-6 || view.angle > 2 * Math.PI - 1e-6;
+    u.set(view.axis.x, view.axis.y, view.axis.z).normalize();
+    axisArrow.object.visible = !small;
+    axisBack.visible = !small;
+    arc.visible = !small;
+    arcHead.visible = !small;
+    axisLabel.visible = !small;
+    angleLabel.visible = !small;
+    if (small) return;
+
+    axisArrow.set(u.clone().multiplyScalar(1.75));
+    axisBack.quaternion.setFromUnitVectors(UP, u);
+    const tip = u.clone().multiplyScalar(1.95);
+    axisLabel.position.copy(tip);
+    (axisLabel.element as HTMLElement).textContent = view.angle > Math.PI ? '−u' : 'u';
+
+    // A frame (p, w) of the plane perpendicular to u, with p chosen away from the axis.
+    const ref = Math.abs(u.z) < 0.9 ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(1, 0, 0);
+    p.crossVectors(ref, u).normalize();
+    w.crossVectors(u, p).normalize();
+    const sweep = view.angle;
+    const key = `${u.x.toFixed(4)},${u.y.toFixed(4)},${u.z.toFixed(4)},${sweep.toFixed(4)}`;
+    if (key !== arcKey) {
+      arcKey = key;
+      const headAngle = Math.min(0.26, sweep * 0.4);
+      const pts: THREE.Vector3[] = [];
+      const n = Math.max(8, Math.ceil((sweep * 48) / Math.PI));
+      for (let i = 0; i <= n; i++)
+        pts.push(point(((sweep - headAngle) * i) / n, new THREE.Vector3()));
+      const old = arc.geometry;
+      arc.geometry = new THREE.TubeGeometry(
+        new THREE.CatmullRomCurve3(pts),
+        n * 2,
+        0.018,
+        8,
+        false,
+      );
+      old.dispose();
+      const end = point(sweep, new THREE.Vector3());
+      const before = point(sweep - headAngle, new THREE.Vector3());
+      arcHead.position.copy(before).lerp(end, 0.5);
+      arcHead.quaternion.setFromUnitVectors(UP, end.clone().sub(before).normalize());
+      const mid = point(sweep / 2, new THREE.Vector3());
+      const outward = mid
+        .clone()
+        .sub(u.clone().multiplyScalar(ARC_CENTRE))
+        .normalize()
+        .multiplyScalar(0.2);
+      angleLabel.position.copy(mid).add(outward);
+      const deg = (sweep * 180) / Math.PI;
+      (angleLabel.element as HTMLElement).textContent = `${Number(deg.toFixed(1))}°`;
+    }
+  };
+
+  return {
+    model,
+    update,
+    dispose() {
+      for (const a of bodyArrows) a.dispose();
+      axisArrow.dispose();
+      arc.geometry.dispose();
+      root.removeFromParent();
+      // CSS2D labels leave their elements in the label layer until removed from the scene.
+      root.traverse((o) => {
+        const el = (o as { element?: unknown }).element;
+        if (el instanceof HTMLElement) el.remove();
+      });
+    },
+  };
+}
