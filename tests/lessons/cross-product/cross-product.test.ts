@@ -1,0 +1,146 @@
+import { describe, expect, it } from 'vitest';
+import { cross, dot3, vec3 } from '../../../src/math';
+import { readParams, writeParams } from '../../../src/ui/url-state';
+import {
+  DEFAULT_STATE,
+  PRESETS,
+  degenerateNote,
+  geometry,
+  schema,
+  type CrossState,
+} from '../../../src/lessons/cross-product/state';
+import {
+  expandedProduct,
+  eq2View,
+  eq3View,
+  eq4View,
+  geometricForms,
+  panels,
+} from '../../../src/lessons/cross-product/equations';
+import { sceneScale } from '../../../src/lessons/cross-product/scene';
+
+const pureState = (q: [number, number, number], r: [number, number, number]): CrossState => ({
+  q: vec3(...q),
+  r: vec3(...r),
+  a1: 0,
+  a2: 0,
+});
+
+describe('cross-product state', () => {
+  it('reads the errata page deep link for E6 (q = i, r = j)', () => {
+    const { values, invalid } = readParams(schema, new URLSearchParams('q=1,0,0&r=0,1,0'));
+    expect(invalid).toEqual([]);
+    expect(values.q).toEqual({ x: 1, y: 0, z: 0 });
+    expect(values.r).toEqual({ x: 0, y: 1, z: 0 });
+    expect(values.a1).toBe(0);
+  });
+
+  it('reads the errata page links for Eq 2 and Eq 4 (components up to 6)', () => {
+    const { values, invalid } = readParams(schema, new URLSearchParams('q=1,2,3&r=4,5,6'));
+    expect(invalid).toEqual([]);
+    expect(values.r).toEqual({ x: 4, y: 5, z: 6 });
+  });
+
+  it('ignores a malformed vector and keeps the default for it', () => {
+    const { values, invalid } = readParams(schema, new URLSearchParams('q=1,abc,3&r=0,1,0'));
+    expect(values.q).toEqual(DEFAULT_STATE.q);
+    expect(values.r).toEqual({ x: 0, y: 1, z: 0 });
+    expect(invalid.map((p) => p.key)).toEqual(['q']);
+  });
+
+  it('round-trips a state through the URL and omits defaults', () => {
+    const state: CrossState = { q: vec3(1, -2.5, 0), r: vec3(0.1, 0, 3), a1: 0.5, a2: 0 };
+    const params = new URLSearchParams();
+    writeParams(schema, state, params);
+    expect(params.has('a2')).toBe(false);
+    expect(readParams(schema, params).values).toEqual(state);
+  });
+
+  it('calls parallel and zero vectors degenerate with a message that has no NaN', () => {
+    const parallel = pureState([1, 0.5, 0.5], [2, 1, 1]);
+    expect(geometry(parallel).kind).toBe('parallel');
+    expect(degenerateNote(parallel)).toMatch(/parallel.*q × r = 0/);
+    const opposite = pureState([1, 2, 3], [-2, -4, -6]);
+    expect(degenerateNote(opposite)).toMatch(/opposite/);
+    const zero = pureState([0, 0, 0], [1, 0, 0]);
+    expect(geometry(zero)).toEqual({ kind: 'zero', which: 'q' });
+    for (const s of [parallel, opposite, zero]) expect(degenerateNote(s)).not.toMatch(/NaN/);
+    expect(degenerateNote(DEFAULT_STATE)).toBeNull();
+  });
+
+  it('has presets whose parallel case really has a zero cross product', () => {
+    const parallel = PRESETS.find((p) => p.id === 'parallel')!;
+    expect(cross(parallel.state.q, parallel.state.r)).toEqual({ x: 0, y: 0, z: 0 });
+    const perpendicular = PRESETS.find((p) => p.id === 'perpendicular')!;
+    expect(dot3(perpendicular.state.q, perpendicular.state.r)).toBe(0);
+  });
+});
+
+describe('cross-product panels', () => {
+  it('prove every equation for pure quaternions, including random ones', () => {
+    const states = [DEFAULT_STATE, ...PRESETS.map((p) => p.state)];
+    for (let i = 0; i < 50; i++) {
+      const c = () => Math.round((Math.random() * 12 - 6) * 10) / 10;
+      states.push(pureState([c(), c(), c()], [c(), c(), c()]));
+    }
+    for (const s of states) {
+      for (const view of panels(s)) {
+        if (view.id === 'geometric' && geometry(s).kind === 'zero') continue;
+        expect(view.check.status, `${view.id} for ${JSON.stringify(s)}`).toBe('holds');
+      }
+    }
+  });
+
+  it('shows the printed Eq 3 (E6) failing by 2 for q = i, r = j, where it gives −k', () => {
+    const view = eq3View(pureState([1, 0, 0], [0, 1, 0]));
+    expect(view.erratum?.id).toBe('E6');
+    expect(view.check.status).toBe('holds');
+    expect(view.erratum!.printed.check.status).toBe('fails');
+    expect(view.erratum!.printed.check.residual).toBeCloseTo(2, 12);
+    expect(view.erratum!.printed.substituted).toContain(
+      '= 0\\mathbf{i} + 0\\mathbf{j} - 1.00\\mathbf{k}',
+    );
+  });
+
+  it('lets the printed Eq 3 pass when the k component is zero (so E6 needs a case like i, j)', () => {
+    const view = eq3View(pureState([0, 1, 0], [0, 0, 1]));
+    expect(view.erratum!.printed.check.status).toBe('holds');
+  });
+
+  it('shows Eq 2, Eq 3 and Eq 4 failing once q and r have scalar parts, with the pure-only note', () => {
+    const s: CrossState = { ...DEFAULT_STATE, a1: 1.5, a2: -0.5 };
+    for (const view of [eq2View(s), eq3View(s), eq4View(s)]) {
+      expect(view.check.status).toBe('fails');
+      expect(view.notes?.join(' ')).toMatch(/pure quaternions only/);
+    }
+    // The term-by-term panel multiplies the vector parts only, so it still holds and says so.
+    const expanded = expandedProduct(s);
+    expect(expanded.check.status).toBe('holds');
+    expect(expanded.notes?.join(' ')).toMatch(/vector parts only/);
+  });
+
+  it('gives parallel vectors a zero cross product and an undefined u, never NaN', () => {
+    const s = pureState([1, 0.5, 0.5], [2, 1, 1]);
+    for (const view of panels(s)) {
+      expect(view.substituted).not.toMatch(/NaN|Infinity/);
+      expect(view.check.status).toBe('holds');
+    }
+    expect(geometricForms(s).substituted).toContain('\\mathbf{u} \\text{ is undefined}');
+  });
+
+  it('says the angle is undefined for a zero vector instead of showing a number', () => {
+    const view = geometricForms(pureState([0, 0, 0], [1, 2, 3]));
+    expect(view.check.status).toBe('undefined');
+    expect(view.substituted).toContain('undefined');
+    expect(view.substituted).not.toMatch(/NaN/);
+  });
+});
+
+describe('cross-product scene scale', () => {
+  it('fits the longest arrow and stays finite for zero vectors', () => {
+    expect(sceneScale(pureState([0, 0, 0], [0, 0, 0]))).toBe(1);
+    const s = pureState([1, 2, 3], [4, 5, 6]);
+    const longest = Math.max(Math.hypot(1, 2, 3), Math.hypot(4, 5, 6), Math.hypot(-3, 6, -3));
+    expect(sceneScale(s) * longest).toBeCloseTo(1.45, 12);
+  });
+});
