@@ -7,7 +7,6 @@ import { mountHome } from './home';
 import { mountLessonPage } from './lesson-page';
 import { mountNotFound } from './not-found';
 import { isEmbed, resolveRoute, routeKey } from './router';
-import { parseHash } from '../ui/url-state';
 
 interface Page {
   dispose(): void;
@@ -56,19 +55,15 @@ export function startApp(root: HTMLElement): void {
   }
 
   let page: Page | null = null;
-  let key = '';
-  let query = '';
   let generation = 0;
 
   const show = (initial: boolean): void => {
     const route = resolveRoute(location.hash);
     const nextKey = routeKey(route);
-    const nextQuery = parseHash(location.hash).params.toString();
-    if (page && nextKey === key && nextQuery === query) return;
+    // Lessons write their state with replaceState (no hashchange), so a hashchange on the open
+    // lesson is a link or an edited URL: it remounts with that state.
     page?.dispose();
     page = null;
-    key = nextKey;
-    query = nextQuery;
     generation += 1;
     const current = generation;
     main.dataset.route = nextKey;

@@ -30,7 +30,7 @@ export const SUBPATH = '/course/quaternions/';
 
 const hostPage = (src, width) => `<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
-<title>Course page embedding a lesson</title>
+<title>Course page embedding a lesson</title><link rel="icon" href="data:,">
 <style>body{font-family:system-ui,sans-serif;margin:0;padding:16px}iframe{display:block}</style></head>
 <body><main><h1>Week 3: rotations</h1><p>The lesson below is embedded from Quaternion Lab.</p>
 <iframe id="lesson" src="${src.replace(/"/g, '&quot;')}" title="Quaternion Lab lesson" width="${width}" height="640" style="border:0;max-width:100%"></iframe>

@@ -1,0 +1,126 @@
+/**
+ * Shared fixtures for the browser tests: every page records console errors, uncaught exceptions
+ * and failed requests, and a test fails if any occurred (unless it opts out with `allowErrors`).
+ */
+import { test as base, expect, type Page } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
+import { lessons } from '../../src/lessons/registry';
+
+export { expect };
+export const LESSONS = lessons.map(({ id, title, section, summary }) => ({
+  id,
+  title,
+  section,
+  summary,
+}));
+
+export interface PageProblems {
+  readonly errors: string[];
+  readonly failedRequests: string[];
+  /** Stop checking problems for this test (e.g. a test that makes requests fail on purpose). */
+  allow(): void;
+}
+
+export const test = base.extend<{ problems: PageProblems }>({
+  problems: async ({ page }, use) => {
+    const errors: string[] = [];
+    const failedRequests: string[] = [];
+    let allowed = false;
+    page.on('console', (message) => {
+      if (message.type() === 'error') errors.push(`console.error: ${message.text()}`);
+    });
+    page.on('pageerror', (error) => errors.push(`uncaught: ${error.message}`));
+    page.on('requestfailed', (request) => {
+      failedRequests.push(
+        `${request.method()} ${request.url()}: ${request.failure()?.errorText ?? 'failed'}`,
+      );
+    });
+    page.on('response', (response) => {
+      if (response.status() >= 400) failedRequests.push(`${response.status()} ${response.url()}`);
+    });
+    await use({
+      errors,
+      failedRequests,
+      allow: () => {
+        allowed = true;
+      },
+    });
+    if (!allowed) {
+      expect(errors, 'the page logged no errors').toEqual([]);
+      expect(failedRequests, 'every request succeeded').toEqual([]);
+    }
+  },
+});
+
+/** Opens a lesson (optionally with state or embed mode) and waits until it has mounted. */
+export async function openLesson(
+  page: Page,
+  id: string,
+  options: { query?: string; embed?: boolean } = {},
+): Promise<void> {
+  const search = options.embed ? '?embed=1' : '';
+  const query = options.query ? `?${options.query}` : '';
+  await page.goto(`./${search}#/${id}${query}`);
+  await expect(page.locator(`article[data-lesson="${id}"]`)).toHaveAttribute('data-ready', 'true');
+}
+
+/** axe-core violations with impact serious or critical, as readable lines. */
+export async function seriousA11yViolations(page: Page): Promise<string[]> {
+  const results = await new AxeBuilder({ page }).analyze();
+  return results.violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map(
+      (v) =>
+        `${v.impact} ${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join('; ')})`,
+    );
+}
+
+/**
+ * The number of distinct colours in a screenshot of `selector` (decoded in the page itself, so no
+ * PNG library is needed). A blank canvas has one.
+ */
+export async function distinctColours(page: Page, selector: string): Promise<number> {
+  const png = await page.locator(selector).first().screenshot();
+  return page.evaluate(async (base64) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${base64}`;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const ctx = canvas.getContext('2d');
+    if (!ctx) throw new Error('no 2D context');
+    ctx.drawImage(image, 0, 0);
+    const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+    const colours = new Set<number>();
+    for (let i = 0; i < data.length; i += 4) {
+      colours.add(((data[i] ?? 0) << 16) | ((data[i + 1] ?? 0) << 8) | (data[i + 2] ?? 0));
+      if (colours.size > 64) break;
+    }
+    return colours.size;
+  }, png.toString('base64'));
+}
+
+/** True when the document is wider than the viewport (horizontal scrolling). */
+export async function horizontalOverflow(page: Page): Promise<number> {
+  return page.evaluate(
+    () => document.documentElement.scrollWidth - document.documentElement.clientWidth,
+  );
+}
+
+/** The hash once the lesson's (coalesced) state writes have landed and it stops changing. */
+export async function settledHash(page: Page): Promise<string> {
+  let previous = '';
+  await expect
+    .poll(
+      async () => {
+        const hash = await page.evaluate(() => location.hash);
+        const stable = hash === previous && hash.includes('?');
+        previous = hash;
+        return stable;
+      },
+      { intervals: [150, 150, 150, 250] },
+    )
+    .toBe(true);
+  return previous;
+}

@@ -1,0 +1,107 @@
+/** Every registered lesson, driven from the registry: loads cleanly, draws, and is accessible. */
+import {
+  distinctColours,
+  expect,
+  horizontalOverflow,
+  LESSONS,
+  openLesson,
+  seriousA11yViolations,
+  test,
+} from './fixtures';
+
+for (const [index, lesson] of LESSONS.entries()) {
+  test.describe(`lesson ${lesson.id}`, () => {
+    test('loads with no console errors or failed requests and draws a scene that is not blank', async ({
+      page,
+      problems,
+    }) => {
+      await openLesson(page, lesson.id);
+      const canvas = page.locator('.lesson-figure canvas');
+      await expect(canvas).toHaveCount(1);
+      await expect(page.locator('.lesson-figure .stage')).toHaveAttribute('data-frames', /[1-9]/);
+      expect(await distinctColours(page, '.lesson-figure canvas')).toBeGreaterThan(8);
+      expect(problems.errors).toEqual([]);
+    });
+
+    test('has its title as the only h1, a page title and a description', async ({ page }) => {
+      await openLesson(page, lesson.id);
+      await expect(page.locator('h1')).toHaveCount(1);
+      await expect(page.locator('h1')).toContainText(lesson.title);
+      await expect(page.locator('h1')).toContainText(lesson.section);
+      await expect(page).toHaveTitle(`${lesson.title} (${lesson.section}) · Quaternion Lab`);
+      await expect(page.locator('meta[name="description"]')).toHaveAttribute(
+        'content',
+        lesson.summary,
+      );
+    });
+
+    test('links to the previous and next lessons in the paper’s order', async ({ page }) => {
+      await openLesson(page, lesson.id);
+      const prev = LESSONS[index - 1];
+      const next = LESSONS[index + 1];
+      const pager = page.getByRole('navigation', { name: 'Previous and next lesson' });
+      await expect(pager.locator('.pager-prev')).toHaveAttribute(
+        'href',
+        prev ? `#/${prev.id}` : '#/',
+      );
+      await expect(pager.locator('.pager-next')).toHaveAttribute(
+        'href',
+        next ? `#/${next.id}` : '#/errata',
+      );
+      if (next) {
+        await pager.locator('.pager-next').click();
+        await expect(page.locator(`article[data-lesson="${next.id}"]`)).toHaveAttribute(
+          'data-ready',
+          'true',
+        );
+        await expect(page.locator('h1')).toBeFocused();
+      }
+    });
+
+    test('has no serious or critical accessibility violations', async ({ page }) => {
+      await openLesson(page, lesson.id);
+      expect(await seriousA11yViolations(page)).toEqual([]);
+    });
+
+    test('fits a 390 px phone with no horizontal scrolling and works by touch', async ({
+      browser,
+    }) => {
+      const context = await browser.newContext({
+        viewport: { width: 390, height: 844 },
+        hasTouch: true,
+        isMobile: true,
+      });
+      const page = await context.newPage();
+      const errors: string[] = [];
+      page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+      await openLesson(page, lesson.id);
+      expect(await horizontalOverflow(page)).toBeLessThanOrEqual(0);
+      const figure = await page.locator('.lesson-figure').boundingBox();
+      expect(figure, 'the scene is on screen').not.toBeNull();
+      expect(figure!.y).toBeLessThan(844);
+      await page.locator('.stage-reset').tap();
+      expect(errors).toEqual([]);
+      await context.close();
+    });
+
+    test('every control is reachable with the keyboard and a slider moves with the arrow keys', async ({
+      page,
+    }) => {
+      await openLesson(page, lesson.id);
+      const slider = page.locator('.lesson-controls input[type="range"]').first();
+      await expect(slider).toHaveCount(1);
+      // Tab from the top of the page until the slider has focus: it is in the tab order.
+      await page.locator('body').focus();
+      let reached = false;
+      for (let i = 0; i < 60 && !reached; i += 1) {
+        await page.keyboard.press('Tab');
+        reached = await slider.evaluate((el) => el === document.activeElement);
+      }
+      expect(reached, 'the first slider is reachable with Tab').toBe(true);
+      const before = await slider.inputValue();
+      await page.keyboard.press('ArrowRight');
+      await page.keyboard.press('ArrowRight');
+      await expect(slider).not.toHaveValue(before);
+    });
+  });
+}

@@ -1,0 +1,119 @@
+/**
+ * Lesson state lives in the hash: a copied link reproduces the view, and bad parameters are
+ * ignored with a visible notice while the rest loads. Driven generically through each lesson's
+ * first slider, so it holds for every lesson in the registry.
+ */
+import type { Page } from '@playwright/test';
+import { expect, LESSONS, openLesson, settledHash, test } from './fixtures';
+
+async function moveFirstSlider(page: Page): Promise<{ key: string; value: string; hash: string }> {
+  const slider = page.locator('.lesson-controls input[type="range"]').first();
+  await slider.focus();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  const hash = await settledHash(page);
+  const params = new URLSearchParams(hash.slice(hash.indexOf('?') + 1));
+  const [key, value] = [...params.entries()][0]!;
+  return { key, value, hash };
+}
+
+async function sliderValues(page: Page): Promise<string[]> {
+  return page
+    .locator('.lesson-controls input[type="range"]')
+    .evaluateAll((els) => els.map((el) => (el as HTMLInputElement).value));
+}
+
+for (const lesson of LESSONS) {
+  test.describe(`lesson ${lesson.id}`, () => {
+    test('mirrors its controls in the hash, and the copied link restores the same view', async ({
+      page,
+    }) => {
+      await openLesson(page, lesson.id);
+      const defaults = await sliderValues(page);
+      const { hash } = await moveFirstSlider(page);
+      const moved = await sliderValues(page);
+      expect(moved).not.toEqual(defaults);
+      expect(hash.startsWith(`#/${lesson.id}?`)).toBe(true);
+
+      const copied = await page.evaluate(() => location.href);
+      const fresh = await page.context().newPage();
+      await fresh.goto(copied);
+      await expect(fresh.locator(`article[data-lesson="${lesson.id}"]`)).toHaveAttribute(
+        'data-ready',
+        'true',
+      );
+      expect(await sliderValues(fresh)).toEqual(moved);
+      await expect(fresh.locator('.notice-url')).toHaveCount(0);
+      await fresh.close();
+    });
+
+    test('ignores a malformed or out-of-range parameter with a notice naming it, and loads the rest', async ({
+      page,
+    }) => {
+      await openLesson(page, lesson.id);
+      const defaults = await sliderValues(page);
+      const { key, value } = await moveFirstSlider(page);
+      const moved = await sliderValues(page);
+
+      // Malformed: the parameter takes its default and the notice says what was expected.
+      await page.goto('about:blank');
+      await openLesson(page, lesson.id, { query: `${key}=abc` });
+      await expect(page.locator('.notice-url')).toContainText(`Ignored ${key}=abc: expected`);
+      expect((await sliderValues(page))[0]).toBe(defaults[0]);
+
+      // Out of range.
+      await page.goto('about:blank');
+      await openLesson(page, lesson.id, { query: `${key}=99999999` });
+      await expect(page.locator('.notice-url')).toContainText(`Ignored ${key}=99999999: expected`);
+
+      // An unknown parameter next to a valid one: the valid one still loads.
+      await page.goto('about:blank');
+      await openLesson(page, lesson.id, { query: `${key}=${value}&bogus=1` });
+      await expect(page.locator('.notice-url')).toContainText('Ignored bogus=1');
+      expect((await sliderValues(page))[0]).toBe(moved[0]);
+      await expect(page.locator('.notice-url')).not.toContainText(`Ignored ${key}=`);
+    });
+  });
+}
+
+test('the Embed button gives an iframe snippet for the current view, state included', async ({
+  page,
+  context,
+}) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const lesson = LESSONS[0]!;
+  await openLesson(page, lesson.id);
+  const { hash } = await moveFirstSlider(page);
+  await page.getByRole('button', { name: 'Embed' }).click();
+  await expect(page.getByRole('button', { name: 'Embed' })).toHaveAttribute(
+    'aria-expanded',
+    'true',
+  );
+  const snippet = await page.locator('.embed-code').inputValue();
+  const origin = new URL(page.url()).origin;
+  expect(snippet).toContain(`<iframe src="${origin}/course/quaternions/?embed=1${hash}"`);
+  expect(snippet).toContain(`title="${lesson.title} (Quaternion Lab)"`);
+  await expect(page.locator('.tools-status')).toHaveText('Copied the embed snippet.');
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(snippet);
+});
+
+test('a link that changes only the state of the open lesson remounts it with that state', async ({
+  page,
+}) => {
+  const lesson = LESSONS[0]!;
+  await openLesson(page, lesson.id);
+  const { key, value } = await moveFirstSlider(page);
+  const moved = await sliderValues(page);
+  await page.evaluate((id) => {
+    location.hash = `#/${id}`;
+  }, lesson.id);
+  await expect.poll(async () => (await sliderValues(page))[0]).not.toBe(moved[0]);
+  await page.evaluate(
+    ([id, k, v]) => {
+      location.hash = `#/${id}?${k}=${v}`;
+    },
+    [lesson.id, key, value] as const,
+  );
+  await expect.poll(async () => (await sliderValues(page))[0]).toBe(moved[0]);
+});

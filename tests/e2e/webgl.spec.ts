@@ -1,0 +1,122 @@
+/** The stage: render on demand, context loss, the pixel-ratio cap and the no-WebGL fallback. */
+import { distinctColours, expect, LESSONS, openLesson, test } from './fixtures';
+
+const frames = async (page: import('@playwright/test').Page): Promise<number> =>
+  Number(await page.locator('.lesson-figure .stage').getAttribute('data-frames'));
+
+for (const lesson of LESSONS) {
+  test(`${lesson.id}: renders on demand only, and nothing autoplays under prefers-reduced-motion`, async ({
+    page,
+  }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await openLesson(page, lesson.id);
+    await page.waitForTimeout(400);
+    const settled = await frames(page);
+    await page.waitForTimeout(1000);
+    expect(await frames(page), 'no frames are drawn while nothing changes').toBe(settled);
+    const slider = page.locator('.lesson-controls input[type="range"]').first();
+    await slider.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => frames(page)).toBeGreaterThan(settled);
+  });
+
+  test(`${lesson.id}: without WebGL says so in the figure, and its controls still work`, async ({
+    page,
+    problems,
+  }) => {
+    await page.addInitScript(() => {
+      const original = HTMLCanvasElement.prototype.getContext;
+      // eslint-disable-next-line @typescript-eslint/no-explicit-any
+      (HTMLCanvasElement.prototype as any).getContext = function (
+        this: HTMLCanvasElement,
+        type: string,
+        ...rest: unknown[]
+      ) {
+        if (/webgl/i.test(type)) return null;
+        // eslint-disable-next-line @typescript-eslint/no-explicit-any
+        return (original as any).call(this, type, ...rest);
+      };
+    });
+    await openLesson(page, lesson.id);
+    await expect(page.locator('.lesson-figure')).toContainText(
+      'This 3D view needs WebGL. The equations and controls still work.',
+    );
+    await expect(page.locator('.lesson-figure canvas')).toHaveCount(0);
+    const slider = page.locator('.lesson-controls input[type="range"]').first();
+    const before = await slider.inputValue();
+    await slider.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(slider).not.toHaveValue(before);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('?');
+    expect(problems.errors).toEqual([]);
+  });
+}
+
+test('a lost WebGL context is handled and the scene is drawn again when it is restored', async ({
+  page,
+}) => {
+  const lesson = LESSONS[0]!;
+  await openLesson(page, lesson.id);
+  await page.waitForTimeout(300);
+  await page.evaluate(async () => {
+    const canvas = document.querySelector<HTMLCanvasElement>('.lesson-figure canvas')!;
+    const gl = canvas.getContext('webgl2')!;
+    const ext = gl.getExtension('WEBGL_lose_context')!;
+    const lost = new Promise((resolve) =>
+      canvas.addEventListener('webglcontextlost', resolve, { once: true }),
+    );
+    ext.loseContext();
+    await lost;
+    const restored = new Promise((resolve) =>
+      canvas.addEventListener('webglcontextrestored', resolve, { once: true }),
+    );
+    setTimeout(() => ext.restoreContext(), 50);
+    await restored;
+  });
+  const afterRestore = await frames(page);
+  await page.locator('.lesson-controls input[type="range"]').first().focus();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(() => frames(page)).toBeGreaterThan(afterRestore);
+  expect(await distinctColours(page, '.lesson-figure canvas')).toBeGreaterThan(8);
+});
+
+test('caps the pixel ratio at 2 on a high-density screen', async ({ browser }) => {
+  const context = await browser.newContext({
+    viewport: { width: 1280, height: 800 },
+    deviceScaleFactor: 3,
+  });
+  const page = await context.newPage();
+  await openLesson(page, LESSONS[0]!.id);
+  const { width, cssWidth } = await page
+    .locator('.lesson-figure canvas')
+    .evaluate((c: HTMLCanvasElement) => ({
+      width: c.width,
+      cssWidth: c.clientWidth,
+    }));
+  expect(width).toBeLessThanOrEqual(cssWidth * 2 + 1);
+  expect(width).toBeGreaterThanOrEqual(cssWidth * 2 - 2);
+  await context.close();
+});
+
+test('the Reset view button brings the camera back after the view is turned', async ({ page }) => {
+  await openLesson(page, LESSONS[0]!.id);
+  const canvas = page.locator('.lesson-figure canvas');
+  await page.mouse.move(0, 0);
+  await page.waitForTimeout(300);
+  const box = (await canvas.boundingBox())!;
+  // The scene above the Reset button (whose own hover and focus styles are not the point here).
+  const clip = { x: box.x, y: box.y, width: box.width, height: box.height - 70 };
+  const start = await page.screenshot({ clip });
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 40, { steps: 8 });
+  await page.mouse.up();
+  await page.waitForTimeout(200);
+  const turned = await page.screenshot({ clip });
+  expect(turned.equals(start)).toBe(false);
+  await page.getByRole('button', { name: 'Reset view' }).click();
+  await page.mouse.move(0, 0);
+  await page.waitForTimeout(200);
+  const reset = await page.screenshot({ clip });
+  expect(reset.equals(start)).toBe(true);
+});
