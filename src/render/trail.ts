@@ -33,10 +33,11 @@ export interface Trail {
 export function createTrail(options: TrailOptions): Trail {
   const capacity = Math.max(2, options.capacity);
   const geometry = new LineGeometry();
-  // LineGeometry stores segments (start, end) pairs: 6 floats per segment.
-  const segments = new Float32Array((capacity - 1) * 6);
-  geometry.setPositions(segments);
+  // LineGeometry turns a polyline into (start, end) segment pairs, 6 floats per segment, in a
+  // buffer of its own: write into that buffer from now on.
+  geometry.setPositions(new Float32Array(3 * capacity));
   const buffer = (geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute).data;
+  const segments = buffer.array as Float32Array;
   buffer.setUsage(THREE.DynamicDrawUsage);
   const material = new LineMaterial({
     color: new THREE.Color(options.color).getHex(),
@@ -48,6 +49,9 @@ export function createTrail(options: TrailOptions): Trail {
     opacity: options.opacity ?? 1,
     worldUnits: false,
   });
+  // Trails do not hide one another (coincident paths, such as slerp and nlerp on one great circle,
+  // show in draw order), but solid objects still hide them.
+  material.depthWrite = false;
   const object = new Line2(geometry, material);
   object.frustumCulled = false;
   // (Line2's own onBeforeRender keeps material.resolution at the viewport size.)

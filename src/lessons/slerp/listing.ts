@@ -69,6 +69,8 @@ export interface TraceStep {
   readonly i: number;
   /** True once `quat2eul(q)` has printed its answer. */
   readonly printedEul: boolean;
+  /** Which vector r holds after this statement (index into the replay's vectors), −1 before r exists. */
+  readonly r: number;
 }
 
 /**
@@ -94,18 +96,20 @@ export function buildTrace(iterations: number): TraceStep[] {
   ];
   let vectors = 0;
   let printedEul = false;
+  let r = -1;
   for (const line of before) {
     if (line === LINE.plotInitial) vectors = 1;
     if (line === LINE.quat2eul) printedEul = true;
-    steps.push({ line, vectors, i: 0, printedEul });
+    if (line === LINE.rInit) r = 0;
+    steps.push({ line, vectors, i: 0, printedEul, r });
   }
   for (let i = 1; i <= iterations; i++) {
-    steps.push({ line: LINE.for, vectors, i, printedEul });
-    steps.push({ line: LINE.rotate, vectors, i, printedEul });
+    steps.push({ line: LINE.for, vectors, i, printedEul, r: i - 1 });
+    steps.push({ line: LINE.rotate, vectors, i, printedEul, r: i });
     vectors += 1;
-    steps.push({ line: LINE.plotLoop, vectors, i, printedEul });
+    steps.push({ line: LINE.plotLoop, vectors, i, printedEul, r: i });
   }
-  steps.push({ line: LINE.rotate3d, vectors, i: 0, printedEul });
+  steps.push({ line: LINE.rotate3d, vectors, i: iterations, printedEul, r: iterations });
   return steps;
 }
 

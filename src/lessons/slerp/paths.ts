@@ -231,8 +231,10 @@ export function buildPath(
 /** The chart's data: one polyline per method plus a y range that fits them all. */
 export interface ChartData {
   readonly series: readonly { method: Method; points: readonly (readonly [number, number])[] }[];
-  /** Top of the y axis in degrees: a multiple of 45° at least as large as every value. */
+  /** Top of the y axis in degrees: at least every value, a multiple of the grid step. */
   readonly yMaxDeg: number;
+  /** Grid step in degrees: 45° up to a top of 180°, 90° above. */
+  readonly stepDeg: number;
 }
 
 export function buildChart(paths: readonly MethodPath[]): ChartData {
@@ -246,8 +248,9 @@ export function buildChart(paths: readonly MethodPath[]): ChartData {
     }
     return { method: p.method, points };
   });
-  const yMaxDeg = Math.max(45, Math.ceil((max - 1e-9) / 45) * 45);
-  return { series, yMaxDeg };
+  const stepDeg = max > 180 + 1e-9 ? 90 : 45;
+  const yMaxDeg = Math.max(45, Math.ceil((max - 1e-9) / stepDeg) * stepDeg);
+  return { series, yMaxDeg, stepDeg };
 }
 
 /** Live numbers for the Eq 5 / Eq 6 panels at the current t (with the keys as given, no flip). */

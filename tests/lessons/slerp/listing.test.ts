@@ -95,6 +95,18 @@ describe('listing lines and trace', () => {
     const printed = trace.findIndex((s) => s.printedEul);
     const drawn = trace.findIndex((s) => s.vectors > 0);
     expect(printed).toBeLessThan(drawn);
+    // r exists from `r = quatrotate(p,v)` on, and holds the i-th vector after the i-th rotation.
+    expect(trace.find((s) => s.line === LINE.rInit)!.r).toBe(0);
+    expect(
+      trace
+        .slice(
+          0,
+          trace.findIndex((s) => s.line === LINE.rInit),
+        )
+        .every((s) => s.r === -1),
+    ).toBe(true);
+    for (const s of trace.filter((s) => s.line === LINE.rotate)) expect(s.r).toBe(s.i);
+    expect(trace.at(-1)!.r).toBe(5);
     // The vector count never decreases.
     for (let k = 1; k < trace.length; k++)
       expect(trace[k]!.vectors).toBeGreaterThanOrEqual(trace[k - 1]!.vectors);

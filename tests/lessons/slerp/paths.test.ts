@@ -148,13 +148,22 @@ describe('angle-from-q0 chart', () => {
       expect(p.angleDeg[i]).toBeCloseTo((i / (TRAIL_SAMPLES - 1)) * total, 9);
   });
 
-  it('puts the y axis top at a multiple of 45° above every line', () => {
+  it('puts the y axis top at the first grid step above every line (45° steps up to 180°, then 90°)', () => {
     const paths = METHODS.map((m) => buildPath(m, DEFAULT_Q0, DEFAULT_Q1, true));
     const chart = buildChart(paths);
     const max = Math.max(...paths.flatMap((p) => [...p.angleDeg]));
-    expect(chart.yMaxDeg % 45).toBe(0);
+    expect(max).toBeGreaterThan(180);
+    expect(chart.stepDeg).toBe(90);
+    expect(chart.yMaxDeg % chart.stepDeg).toBe(0);
     expect(chart.yMaxDeg).toBeGreaterThanOrEqual(max);
-    expect(chart.yMaxDeg - max).toBeLessThan(45);
+    expect(chart.yMaxDeg - max).toBeLessThan(chart.stepDeg);
+    const paper = buildChart(
+      METHODS.map((m) =>
+        buildPath(m, quat(1, 0, 0, 0), fromAxisAngle(vec3(0, 1, 0), 90 * DEG), true),
+      ),
+    );
+    expect(paper.stepDeg).toBe(45);
+    expect(paper.yMaxDeg).toBe(90);
     expect(chart.series.map((s) => s.method)).toEqual(METHODS);
     expect(chart.series[0]!.points).toHaveLength(TRAIL_SAMPLES);
   });
