@@ -1,75 +1,297 @@
 /**
- * PLACEHOLDER lesson for `#/gimbal`: the lesson's own work replaces this folder. It shows the
- * shape every lesson has: read state from the URL, draw into the shared stage, mirror the controls
- * back into the URL, and free everything in dispose().
+ * `#/gimbal`, §4.1 of the paper: the 3-axis gimbal (Figure 4), its matrix R(α, β, γ) (E10), the
+ * β = π/2 substitution (E11) and gimbal lock, and the orientation's quaternion, which has no
+ * singularity (P8). One {@link GimbalState} drives the rings, the controls and every panel.
  */
-import * as THREE from 'three';
-import { createArrow } from '../../render/arrow';
-import { createSlider } from '../../ui/controls';
-import { numberParam } from '../../ui/url-state';
+import { fromAxisAngle, multiply, rotateVector } from '../../math';
+import type { Quat, Vec3 } from '../../math';
+import {
+  controlRow,
+  createButton,
+  createSlider,
+  createToggle,
+  type Slider,
+} from '../../ui/controls';
+import { mountEquationPanels, type EquationPanels } from '../../ui/equation-panel';
 import type { LessonContext, MountedLesson } from '../types';
+import { keyPanels, textPanels } from './equations';
+import { heading, para, section } from './prose';
+import { createGimbalScene } from './scene';
+import {
+  DEG,
+  LOCKED_BELOW,
+  NEAR_BELOW,
+  followAngles,
+  lockDistance,
+  orientationOf,
+  schema,
+  type GimbalState,
+} from './state';
+import './style.css';
 
-const schema = {
-  /** The arrow's turn about k, degrees. */
-  angle: numberParam({ default: 30, min: -180, max: 180, digits: 1 }),
-};
+const X: Vec3 = { x: 1, y: 0, z: 0 };
+const Z: Vec3 = { x: 0, y: 0, z: 1 };
 
-const K = new THREE.Vector3(0, 0, 1);
-const BASE = new THREE.Vector3(0.2, 1.3, 0.7);
+const degreesText = (v: number, digits = 1): string =>
+  `${Number(v.toFixed(digits))}°`.replace(/^-/, '\u2212');
+const angleFormat = (v: number): string =>
+  `${degreesText(v)} (${(v * DEG).toFixed(3).replace(/^-/, '\u2212')} rad)`;
+
+/** The world direction no ring can turn about: perpendicular to the outer (x) and middle (y′) axles. */
+export function lostAxisOf(s: GimbalState): Vec3 {
+  return rotateVector(fromAxisAngle(X, s.alpha * DEG), Z);
+}
+
+/** The demo: a turn about the lost axis, there and back, every 4 s (amplitude 30°). */
+const DEMO_PERIOD = 4;
+const DEMO_AMPLITUDE = 30 * DEG;
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
-  const { stage, slots, url } = context;
-  let state = url.read(schema);
+  const { stage, slots, url, embed } = context;
+  let state: GimbalState = url.read(schema);
+  const groups: EquationPanels<GimbalState>[] = [];
+  const cleanups: (() => void)[] = [];
 
-  const intro = document.createElement('p');
-  intro.className = 'lesson-placeholder';
-  intro.textContent =
-    'This lesson is being written: it will show how a gimbal loses a degree of freedom. Until then, turn the orange arrow about the k axis with the slider.';
-  slots.text.append(intro);
+  stage.setView([4.7, 3.3, 2.7]);
+  const scene = createGimbalScene(stage);
 
-  const arrow = createArrow({ color: '#E69F00' });
-  stage.scene.add(arrow.object);
+  // ---------------------------------------------------------------- the reading column
+  if (!embed) {
+    const s41 = section(
+      'lesson-part',
+      heading(2, '4.1 Aeronautics & quaternions', 's41'),
+      para(
+        'An airplane has an inertial frame that must be matched to its body frame. The usual convention is roll, pitch and yaw, which are simply Euler angles: here α (roll) about x, β (pitch) about y and γ (yaw) about z.',
+      ),
+      para(
+        'Rotations in 3D can be thought of as a three-gimbal system, where a gimbal is “a pivoted support that allows the rotation of an object about a single axis”. The figure is a 3-axis gimbal: the red outer ring turns about x on a fixed stand, the green middle ring turns inside it about its y′, and the blue inner ring turns inside that about its z″, carrying the airplane. Each ring carries the next, so the airplane’s rotation is the product of the three.',
+      ),
+      para(
+        'In a 3-axis configuration the gimbal has three degrees of freedom. But the rings can end up in the same plane, and then a degree of freedom is lost: turn β to 90° and the blue inner axle lies along the red outer one. Now roll and yaw are applied about the same axis, and no ring can turn the airplane about the purple “lost” axis. The only way out of gimbal lock is to turn the middle ring first.',
+      ),
+      para('Here is the rotation matrix for the angles $(\\alpha, \\beta, \\gamma)$:'),
+    );
+    const rHost = document.createElement('div');
+    s41.append(rHost);
+    groups.push(
+      mountEquationPanels(rHost, (s: GimbalState) => textPanels(s).slice(0, 1), state, { url }),
+    );
+    s41.append(
+      para(
+        'Let us take $\\beta = \\frac{\\pi}{2}$, so that $\\cos\\beta = 0$ and $\\sin\\beta = 1$. Using the identities $\\sin\\alpha\\cos\\gamma + \\cos\\alpha\\sin\\gamma = \\sin(\\alpha + \\gamma)$ and $\\cos\\alpha\\cos\\gamma - \\sin\\alpha\\sin\\gamma = \\cos(\\alpha + \\gamma)$, the matrix simplifies:',
+      ),
+    );
+    const lockHost = document.createElement('div');
+    s41.append(lockHost);
+    groups.push(
+      mountEquationPanels(lockHost, (s: GimbalState) => textPanels(s).slice(1, 2), state, { url }),
+    );
+    s41.append(
+      para(
+        'Clearly, changing α or γ has the same effect: only their sum appears. The gimbal is, in effect, “locked”. To get out, β must be turned first.',
+      ),
+      heading(3, 'Is it the matrix, or the angles?'),
+      para(
+        'The paper calls this “a problem inherent to Euler angles and their use in rotation matrices, but [one that] does not affect quaternions”. The matrix above is a perfectly good rotation, though: what fails at β = 90° is the map from three angles to it, which stops being one-to-one. The same is true of the quaternion: it describes the locked orientation without trouble, and converting it back to angles is exactly where the lock reappears.',
+      ),
+    );
+    const qHost = document.createElement('div');
+    s41.append(qHost);
+    groups.push(
+      mountEquationPanels(qHost, (s: GimbalState) => textPanels(s).slice(2), state, { url }),
+    );
+    s41.append(
+      para(
+        'Press “Turn about the lost axis” under the figure: the airplane turns smoothly about the purple axis (a quaternion does that with no effort), and the sliders show what the gimbal’s motors would have to do to follow it. Near lock, a small turn of the airplane needs a huge, fast swing of the outer and inner rings.',
+      ),
+    );
+    slots.text.append(s41);
+    cleanups.push(() => s41.remove());
+  }
 
-  const readout = document.createElement('p');
-  readout.className = 'placeholder-readout';
-  slots.keyPanels.append(readout);
+  // ---------------------------------------------------------------- controls under the scene
+  const sliderFor = (key: 'alpha' | 'beta' | 'gamma', label: string): Slider =>
+    createSlider({
+      label,
+      min: -180,
+      max: 180,
+      step: 1,
+      value: state[key],
+      format: angleFormat,
+      onInput: (value) => {
+        stopDemo();
+        update({ [key]: value } as Partial<GimbalState>);
+      },
+    });
+  const sliders = {
+    alpha: sliderFor('alpha', 'α: outer ring about x (roll)'),
+    beta: sliderFor('beta', 'β: middle ring about y′ (pitch)'),
+    gamma: sliderFor('gamma', 'γ: inner ring about z″ (yaw)'),
+  };
+  sliders.alpha.element.classList.add('ring-outer');
+  sliders.beta.element.classList.add('ring-middle');
+  sliders.gamma.element.classList.add('ring-inner');
 
-  const v = new THREE.Vector3();
-  const fmt = (n: number): string =>
-    n
-      .toFixed(3)
-      .replace(/^-(?=0\.000$)/, '')
-      .replace(/^-/, '\u2212');
-  const apply = (): void => {
-    v.copy(BASE).applyAxisAngle(K, (state.angle * Math.PI) / 180);
-    arrow.set(v);
-    readout.textContent = `v = (${fmt(v.x)}, ${fmt(v.y)}, ${fmt(v.z)})`;
-    stage.describe(`An orange arrow turned ${state.angle}° about the k axis.`);
+  let unlockBeta = state.beta === 90 ? 30 : state.beta;
+  const lockToggle = createToggle({
+    label: 'Lock: β = 90°',
+    pressed: state.beta === 90,
+    onChange: (pressed) => {
+      stopDemo();
+      if (pressed) {
+        unlockBeta = state.beta;
+        update({ beta: 90 });
+      } else {
+        update({ beta: unlockBeta === 90 ? 30 : unlockBeta });
+      }
+    },
+  });
+  const demoToggle = createToggle({
+    label: 'Turn about the lost axis',
+    pressed: false,
+    onChange: (pressed) => (pressed ? startDemo() : stopDemo()),
+  });
+  demoToggle.element.setAttribute('aria-describedby', 'gimbal-demo-hint');
+  const resetButton = createButton('Reset', () => {
+    stopDemo();
+    update({ alpha: 20, beta: 30, gamma: 40 });
+  });
+
+  const meterBox = document.createElement('div');
+  meterBox.className = 'lock-meter';
+  const meterLabel = document.createElement('label');
+  meterLabel.htmlFor = 'gimbal-lock-meter';
+  meterLabel.textContent = 'Distance from gimbal lock';
+  const meterValue = document.createElement('span');
+  meterValue.className = 'lock-meter-value';
+  const meterHead = document.createElement('div');
+  meterHead.className = 'control-head';
+  meterHead.append(meterLabel, meterValue);
+  const meter = document.createElement('meter');
+  meter.id = 'gimbal-lock-meter';
+  meter.min = 0;
+  meter.max = 90;
+  meter.low = NEAR_BELOW;
+  meter.high = NEAR_BELOW + 0.01;
+  meter.optimum = 90;
+  const meterText = document.createElement('p');
+  meterText.className = 'lock-meter-text';
+  meterText.setAttribute('aria-live', 'polite');
+  meterBox.append(meterHead, meter, meterText);
+
+  const demoHint = document.createElement('p');
+  demoHint.id = 'gimbal-demo-hint';
+  demoHint.className = 'lesson-status';
+  demoHint.textContent =
+    'Turns the airplane 30° each way about the lost axis and shows the ring angles that follow it.';
+
+  slots.controls.append(
+    sliders.alpha.element,
+    sliders.beta.element,
+    sliders.gamma.element,
+    controlRow(lockToggle.element, demoToggle.element, resetButton),
+    demoHint,
+    meterBox,
+  );
+  cleanups.push(() => {
+    Object.values(sliders).forEach((s) => s.element.remove());
+    lockToggle.element.parentElement?.remove();
+    demoHint.remove();
+    meterBox.remove();
+  });
+
+  groups.push(mountEquationPanels(slots.keyPanels, keyPanels, state, { url }));
+
+  // ---------------------------------------------------------------- the demo
+  let stop: (() => void) | null = null;
+  let swing = { alpha: 0, gamma: 0 };
+  function startDemo(): void {
+    stopDemo();
+    const start = state;
+    const q0: Quat = orientationOf(start);
+    const n = lostAxisOf(start);
+    let t = 0;
+    let prev: [number, number, number] = [start.alpha, start.beta, start.gamma];
+    let lo = { alpha: start.alpha, gamma: start.gamma };
+    let hi = { ...lo };
+    swing = { alpha: 0, gamma: 0 };
+    demoToggle.set(true);
+    stop = stage.animate((dt) => {
+      t += dt;
+      const phi = DEMO_AMPLITUDE * Math.sin((2 * Math.PI * t) / DEMO_PERIOD);
+      const q = multiply(fromAxisAngle(n, phi), q0);
+      const next = followAngles(q, prev);
+      // Unwrap so the swing counts the rings' real travel, not a jump at ±180°.
+      const unwrap = (a: number, b: number) => b + ((((a - b + 180) % 360) + 360) % 360) - 180;
+      const alpha = unwrap(next[0], prev[0]);
+      const gamma = unwrap(next[2], prev[2]);
+      lo = { alpha: Math.min(lo.alpha, alpha), gamma: Math.min(lo.gamma, gamma) };
+      hi = { alpha: Math.max(hi.alpha, alpha), gamma: Math.max(hi.gamma, gamma) };
+      swing = { alpha: hi.alpha - lo.alpha, gamma: hi.gamma - lo.gamma };
+      prev = [alpha, next[1], gamma];
+      update({ alpha: next[0], beta: next[1], gamma: next[2] }, { lost: n });
+      return true;
+    });
+  }
+  function stopDemo(): void {
+    if (!stop) return;
+    stop();
+    stop = null;
+    demoToggle.set(false);
+    update({});
+  }
+
+  // ---------------------------------------------------------------- one state, every view
+  const round = (v: number) => Math.round(v * 100) / 100;
+  const update = (patch: Partial<GimbalState>, options: { lost?: Vec3 } = {}): void => {
+    state = { ...state, ...patch };
+    // Slider-sized values in the URL and on screen (the demo produces long decimals).
+    state = { alpha: round(state.alpha), beta: round(state.beta), gamma: round(state.gamma) };
+    url.write(schema, state);
+    sliders.alpha.set(state.alpha);
+    sliders.beta.set(state.beta);
+    sliders.gamma.set(state.gamma);
+    lockToggle.set(state.beta === 90);
+    render(options.lost);
+  };
+
+  const render = (demoAxis?: Vec3): void => {
+    const distance = lockDistance(state);
+    const near = distance < NEAR_BELOW;
+    const locked = distance < LOCKED_BELOW;
+    scene.update({
+      alpha: state.alpha * DEG,
+      beta: state.beta * DEG,
+      gamma: state.gamma * DEG,
+      lostAxis: demoAxis ?? (near ? lostAxisOf(state) : null),
+    });
+    for (const group of groups) group.update(state);
+    meter.value = distance;
+    meterValue.textContent = degreesText(distance);
+    meterBox.dataset.state = locked ? 'locked' : near ? 'near' : 'free';
+    const text = stop
+      ? `The rings have swung α through ${degreesText(swing.alpha, 0)} and γ through ${degreesText(swing.gamma, 0)} to follow a 60° turn.`
+      : locked
+        ? 'Locked: α and γ now turn the airplane about the same axis.'
+        : near
+          ? 'Close to lock: the inner and outer axles are almost lined up.'
+          : 'Free: the three rings turn the airplane about three different axes.';
+    if (meterText.textContent !== text) meterText.textContent = text;
+    stage.describe(
+      `A 3-axis gimbal: the red outer ring at α = ${degreesText(state.alpha)}, the green middle ring at β = ${degreesText(state.beta)}, the blue inner ring at γ = ${degreesText(state.gamma)}, holding an airplane. ${locked ? 'The gimbal is locked: the inner and outer axles are aligned.' : `${degreesText(distance)} from gimbal lock.`}`,
+    );
     stage.requestRender();
   };
 
-  const slider = createSlider({
-    label: 'Turn about k',
-    min: -180,
-    max: 180,
-    step: 1,
-    value: state.angle,
-    unit: '°',
-    onInput: (angle) => {
-      state = { ...state, angle };
-      url.write(schema, state);
-      apply();
-    },
-  });
-  slots.controls.append(slider.element);
-  apply();
+  render();
 
   return {
     dispose() {
-      arrow.dispose();
-      intro.remove();
-      readout.remove();
-      slider.element.remove();
+      stop?.();
+      stop = null;
+      for (const group of groups) group.dispose();
+      scene.dispose();
+      for (const cleanup of cleanups) cleanup();
     },
   };
 }

@@ -1,0 +1,113 @@
+/**
+ * The §4.1 lesson's panels, in the paper's order: the Tait–Bryan R(α, β, γ) (E10), R at β = π/2
+ * (E11) with its simplified α + γ form, and the orientation as a quaternion, which has no
+ * singularity: converting it back to angles is what brings gimbal lock back (P8).
+ */
+import {
+  angleTex,
+  checkResidual,
+  lockedR,
+  matDistance,
+  matTex,
+  quatTex,
+  rotationDistance,
+  taitBryanR,
+  type EquationView,
+} from '../../equations';
+import { fromEuler, gimbalLock, toEuler, toMatrix } from '../../math';
+import type { Quat } from '../../math';
+import { DEG, SEQ, anglesOf, orientationOf, type GimbalState } from './state';
+
+const T = String.raw;
+
+const deg = (rad: number): string => `${Number((rad / DEG).toFixed(2))}°`.replace(/^-/, '\u2212');
+
+/** §4.1 R(α, β, γ) = R_x(α) R_y(β) R_z(γ), corrected R21 (E10). */
+export function rPanel(s: GimbalState): EquationView {
+  const view = taitBryanR(...anglesOf(s));
+  return {
+    ...view,
+    notes: [
+      'Active and intrinsic: the outer ring turns by α about x, the middle ring by β about the turned y′, the inner ring by γ about the twice-turned z″ (scipy “XYZ”).',
+    ],
+  };
+}
+
+/** §4.1 R at β = π/2 with the scene's α and γ (E11), and whether the scene is there now. */
+export function lockPanel(s: GimbalState): EquationView {
+  const [alpha, beta, gamma] = anglesOf(s);
+  const view = lockedR(alpha, gamma);
+  const here = Math.abs(Math.abs(beta) - Math.PI / 2) < 1e-9;
+  const note =
+    here && beta > 0
+      ? 'β is 90° now: this is the airplane’s matrix. Move α or γ and only α + γ changes.'
+      : here
+        ? 'β is −90° now, the other lock: there R depends only on α − γ.'
+        : `β is ${deg(beta)} now; this panel keeps β = 90° and uses the α and γ of the sliders. Press “Lock: β = 90°” to see it in the scene.`;
+  return { ...view, notes: [note] };
+}
+
+/**
+ * The orientation as a quaternion, and the angles recovered from it. The round trip always holds,
+ * at lock too: the quaternion (like the matrix) has no singularity. At lock only α + γ comes back,
+ * which is a property of the three angles, not of q or R. `recovered` defaults to the math module's
+ * `toEuler`; a test passes wrong angles to see the check fail.
+ */
+export function quaternionPanel(
+  s: GimbalState,
+  q: Quat = orientationOf(s),
+  recovered: readonly [number, number, number] = toEuler(q, SEQ),
+): EquationView {
+  const [alpha, beta, gamma] = anglesOf(s);
+  const back = fromEuler(recovered, SEQ);
+  const residual = Math.max(rotationDistance(back, q), matDistance(toMatrix(back), toMatrix(q)));
+  const distance = gimbalLock(q, SEQ);
+  const [ra, rb, rg] = recovered;
+  const notes: string[] = [];
+  if (distance < 1e-7) {
+    notes.push(
+      `Locked: q is an ordinary unit quaternion, but the angles that come back are (${deg(ra!)}, ${deg(rb!)}, ${deg(rg!)}), not the ones you set. Only α ${beta > 0 ? '+' : '−'} γ = ${deg(beta > 0 ? alpha + gamma : alpha - gamma)} is fixed; the split is arbitrary.`,
+    );
+  } else {
+    notes.push(
+      `${deg(distance)} from lock: the angles come back (up to the equivalent set α + 180°, 180° − β, γ + 180°).`,
+    );
+  }
+  notes.push(
+    'The paper says gimbal lock is inherent to rotation matrices. It belongs to three-angle parametrisations and to physical gimbals: neither R nor q has a singularity; converting them to Euler angles brings it back.',
+  );
+  return {
+    id: 's41-quat',
+    label: '§4.1 q',
+    title: 'The orientation as a quaternion: no singularity',
+    symbolic: T`\mathbf{q} = \mathbf{q}_x(\alpha)\,\mathbf{q}_y(\beta)\,\mathbf{q}_z(\gamma) \;\mapsto\; (\alpha, \beta, \gamma) \;\mapsto\; \mathbf{q}`,
+    substituted: T`\begin{aligned} \mathbf{q} &= ${quatTex(q)} \\ (\alpha, \beta, \gamma) &= (${angleTex(ra!)}, ${angleTex(rb!)}, ${angleTex(rg!)}) \\ \mathbf{q}_x\mathbf{q}_y\mathbf{q}_z &= ${quatTex(back)} \end{aligned}`,
+    check: checkResidual(residual),
+    notes,
+  };
+}
+
+/** The reading column's panels, in the paper's order. */
+export function textPanels(s: GimbalState): EquationView[] {
+  return [rPanel(s), lockPanel(s), quaternionPanel(s)];
+}
+
+/**
+ * The key panel beside the scene (and alone in embed mode): the airplane's matrix from the three
+ * ring matrices, compared with the math module. It carries no erratum; §4.1 R in the text does.
+ */
+export function keyPanel(s: GimbalState): EquationView {
+  const view = taitBryanR(...anglesOf(s));
+  return {
+    id: 'key-r',
+    label: 'R(α, β, γ)',
+    title: 'The airplane’s rotation',
+    symbolic: T`R = R_x(\alpha)\,R_y(\beta)\,R_z(\gamma)`,
+    substituted: T`R = ${matTex(toMatrix(orientationOf(s)))}`,
+    check: view.check,
+  };
+}
+
+export function keyPanels(s: GimbalState): EquationView[] {
+  return [keyPanel(s)];
+}

@@ -1,0 +1,243 @@
+/**
+ * The §4.1 scene: a 3-axis gimbal built as nested groups, so each ring carries the next (Figure 4).
+ * The outer ring (α, red) pivots on the fixed stand about x; the middle ring (β, green) pivots in
+ * the outer ring about its y′; the inner ring (γ, blue) pivots in the middle ring about its z″ and
+ * carries the airplane. The model's world orientation is therefore R_x(α) R_y(β) R_z(γ), scipy "XYZ".
+ * At β = ±90° the inner axle lies along the outer one, and a purple arrow marks the lost axis.
+ */
+import * as THREE from 'three';
+import { fromAxisAngle, type Quat, type Vec3 } from '../../math';
+import { createArrow } from '../../render/arrow';
+import { toThreeQuaternion } from '../../render/adapter';
+import { AXIS_COLORS, createLabel } from '../../render/axes';
+import type { Stage } from '../../render/stage';
+
+export const RING_COLORS = {
+  outer: AXIS_COLORS.i,
+  middle: AXIS_COLORS.j,
+  inner: AXIS_COLORS.k,
+} as const;
+export const LOST_AXIS_COLOR = '#CC79A7';
+const MODEL_COLOR = '#E69F00';
+
+export const RADII = { outer: 1.55, middle: 1.3, inner: 1.05 } as const;
+/** Ring tube radius: thick enough to read at phone size (UI.md). */
+const TUBE = 0.045;
+
+export interface GimbalSceneView {
+  /** Ring angles, radians. */
+  readonly alpha: number;
+  readonly beta: number;
+  readonly gamma: number;
+  /** The lost axis (world, unit) when the gimbal is near lock, or null. */
+  readonly lostAxis: Vec3 | null;
+}
+
+export interface GimbalScene {
+  readonly outer: THREE.Group;
+  readonly middle: THREE.Group;
+  readonly inner: THREE.Group;
+  readonly model: THREE.Group;
+  update(view: GimbalSceneView): void;
+  dispose(): void;
+}
+
+type Track = <T extends { dispose(): void }>(r: T) => T;
+
+/** An airplane of boxes along +x (nose), wings along y, fin up along +z. */
+function createAirplane(track: Track): THREE.Group {
+  const group = new THREE.Group();
+  group.name = 'airplane';
+  const mat = (color: string, extra: THREE.MeshStandardMaterialParameters = {}) =>
+    track(new THREE.MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.05, ...extra }));
+  const body = mat(MODEL_COLOR);
+  const dark = mat('#b87c00');
+  const wing = mat('#f2c45a');
+  const glass = mat('#3b4a5c', { roughness: 0.25 });
+  const add = (
+    geometry: THREE.BufferGeometry,
+    material: THREE.Material,
+    x: number,
+    y: number,
+    z: number,
+  ) => {
+    const mesh = new THREE.Mesh(track(geometry), material);
+    mesh.position.set(x, y, z);
+    group.add(mesh);
+    return mesh;
+  };
+  add(new THREE.BoxGeometry(1.1, 0.2, 0.2), body, 0, 0, 0);
+  const nose = add(new THREE.ConeGeometry(0.1, 0.3, 20), dark, 0.7, 0, 0);
+  nose.rotation.z = -Math.PI / 2;
+  add(new THREE.BoxGeometry(0.32, 1.5, 0.04), wing, 0.08, 0, 0);
+  add(new THREE.BoxGeometry(0.18, 0.56, 0.035), wing, -0.48, 0, 0.02);
+  add(new THREE.BoxGeometry(0.22, 0.035, 0.32), dark, -0.47, 0, 0.24);
+  add(new THREE.BoxGeometry(0.22, 0.14, 0.09), glass, 0.28, 0, 0.13);
+  return group;
+}
+
+const X: Vec3 = { x: 1, y: 0, z: 0 };
+const Y: Vec3 = { x: 0, y: 1, z: 0 };
+const Z: Vec3 = { x: 0, y: 0, z: 1 };
+
+export function createGimbalScene(stage: Stage): GimbalScene {
+  const track: Track = (r) => stage.track(r);
+  const root = new THREE.Group();
+  root.name = 'gimbal';
+  stage.scene.add(root);
+
+  const material = (color: string) =>
+    track(new THREE.MeshStandardMaterial({ color, roughness: 0.4, metalness: 0.15 }));
+  const ringMaterials = {
+    outer: material(RING_COLORS.outer),
+    middle: material(RING_COLORS.middle),
+    inner: material(RING_COLORS.inner),
+  };
+  const steel = material('#8a919c');
+
+  /** An axle: a short rod from radius r0 to r1 along `axis`, on both sides. */
+  const axle = (
+    parent: THREE.Object3D,
+    axis: 'x' | 'y' | 'z',
+    r0: number,
+    r1: number,
+    mat: THREE.Material,
+    radius = 0.035,
+  ) => {
+    const geometry = track(new THREE.CylinderGeometry(radius, radius, r1 - r0, 16));
+    for (const side of [1, -1]) {
+      const rod = new THREE.Mesh(geometry, mat);
+      const mid = (side * (r0 + r1)) / 2;
+      if (axis === 'x') {
+        rod.rotation.z = Math.PI / 2;
+        rod.position.x = mid;
+      } else if (axis === 'z') {
+        rod.rotation.x = Math.PI / 2;
+        rod.position.z = mid;
+      } else {
+        rod.position.y = mid;
+      }
+      parent.add(rod);
+    }
+  };
+
+  // The fixed stand: two posts holding the outer ring's x-axle.
+  const stand = new THREE.Group();
+  stand.name = 'stand';
+  const postGeometry = track(new THREE.BoxGeometry(0.1, 0.1, 1.0));
+  for (const side of [1, -1]) {
+    const post = new THREE.Mesh(postGeometry, steel);
+    post.position.set(side * 1.82, 0, -0.5);
+    stand.add(post);
+  }
+  const baseGeometry = track(new THREE.BoxGeometry(3.74, 0.3, 0.05));
+  const base = new THREE.Mesh(baseGeometry, steel);
+  base.position.set(0, 0, -1.0);
+  stand.add(base);
+  axle(stand, 'x', RADII.outer, 1.86, steel);
+  root.add(stand);
+
+  // Outer ring: turns about x; its plane holds x (the stand's pivots) and y′ (the middle ring's).
+  const outer = new THREE.Group();
+  outer.name = 'outer ring (alpha, x)';
+  const outerRing = new THREE.Mesh(
+    track(new THREE.TorusGeometry(RADII.outer, TUBE, 16, 160)),
+    ringMaterials.outer,
+  );
+  outer.add(outerRing);
+  axle(outer, 'y', RADII.middle, RADII.outer, ringMaterials.outer);
+  outer.add(
+    createLabel('α', [0, -RADII.outer, 0], { color: RING_COLORS.outer, className: 'ring-label' }),
+  );
+  root.add(outer);
+
+  // Middle ring: turns about y′; its plane holds y′ and z″ (the inner ring's pivots).
+  const middle = new THREE.Group();
+  middle.name = 'middle ring (beta, y)';
+  const middleRing = new THREE.Mesh(
+    track(new THREE.TorusGeometry(RADII.middle, TUBE, 16, 160)),
+    ringMaterials.middle,
+  );
+  middleRing.rotation.y = Math.PI / 2;
+  middle.add(middleRing);
+  axle(middle, 'z', RADII.inner, RADII.middle, ringMaterials.middle);
+  const s = Math.SQRT1_2;
+  middle.add(
+    createLabel('β', [0, RADII.middle * s, RADII.middle * s], {
+      color: RING_COLORS.middle,
+      className: 'ring-label',
+    }),
+  );
+  outer.add(middle);
+
+  // Inner ring: turns about z″; its plane holds z″ and x‴; it carries the airplane.
+  const inner = new THREE.Group();
+  inner.name = 'inner ring (gamma, z)';
+  const innerRing = new THREE.Mesh(
+    track(new THREE.TorusGeometry(RADII.inner, TUBE, 16, 160)),
+    ringMaterials.inner,
+  );
+  innerRing.rotation.x = Math.PI / 2;
+  inner.add(innerRing);
+  inner.add(
+    createLabel('γ', [RADII.inner * s, 0, RADII.inner * s], {
+      color: RING_COLORS.inner,
+      className: 'ring-label',
+    }),
+  );
+  middle.add(inner);
+
+  const model = new THREE.Group();
+  model.name = 'model';
+  const plane = createAirplane(track);
+  plane.scale.setScalar(0.78);
+  model.add(plane);
+  inner.add(model);
+
+  // The lost axis at (or near) lock: the direction no ring can turn about.
+  const lost = createArrow({ color: LOST_AXIS_COLOR, radius: 0.03 });
+  const lostBack = createArrow({ color: LOST_AXIS_COLOR, radius: 0.03, opacity: 0.35 });
+  const lostLabel = createLabel('lost axis', [0, 0, 0], {
+    color: LOST_AXIS_COLOR,
+    className: 'lost-label',
+  });
+  root.add(lost.object, lostBack.object, lostLabel);
+
+  const q = new THREE.Quaternion();
+  const setAbout = (group: THREE.Object3D, axis: Vec3, angle: number): void => {
+    const turn: Quat = fromAxisAngle(axis, angle);
+    group.quaternion.copy(toThreeQuaternion(turn, q));
+  };
+
+  return {
+    outer,
+    middle,
+    inner,
+    model,
+    update(view) {
+      setAbout(outer, X, view.alpha);
+      setAbout(middle, Y, view.beta);
+      setAbout(inner, Z, view.gamma);
+      const n = view.lostAxis;
+      const show = n !== null;
+      lost.object.visible = show;
+      lostBack.object.visible = show;
+      lostLabel.visible = show;
+      if (n) {
+        lost.set({ x: n.x * 2.1, y: n.y * 2.1, z: n.z * 2.1 });
+        lostBack.set({ x: -n.x * 2.1, y: -n.y * 2.1, z: -n.z * 2.1 });
+        lostLabel.position.set(n.x * 2.35, n.y * 2.35, n.z * 2.35);
+      }
+    },
+    dispose() {
+      lost.dispose();
+      lostBack.dispose();
+      root.removeFromParent();
+      // CSS2D labels leave their elements in the label layer until removed by hand.
+      root.traverse((o) => {
+        const el = (o as { element?: unknown }).element;
+        if (el instanceof HTMLElement) el.remove();
+      });
+    },
+  };
+}

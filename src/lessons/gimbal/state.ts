@@ -1,0 +1,90 @@
+/**
+ * The gimbal lesson's state (§4.1) and its URL schema: the three ring angles of a gimbal whose
+ * outer ring turns about x (α), middle ring about the outer ring's y′ (β) and inner ring about the
+ * middle ring's z″ (γ). That is intrinsic X-Y′-Z″, scipy "XYZ": R = R_x(α) R_y(β) R_z(γ) (E10).
+ *
+ * URL params (LESSON_PARAMS in src/equations/errata.ts): `alpha`, `beta`, `gamma` in degrees, and
+ * the panels' own `eq` / `printed`.
+ */
+import { fromEuler, gimbalLock, toEuler } from '../../math';
+import type { EulerAngles, Quat } from '../../math';
+import { numberParam } from '../../ui/url-state';
+
+const angle = (value: number) => numberParam({ default: value, min: -180, max: 180, digits: 2 });
+
+export const schema = {
+  /** Outer ring, about x (roll), degrees. */
+  alpha: angle(20),
+  /** Middle ring, about y′ (pitch), degrees; ±90° is gimbal lock. */
+  beta: angle(30),
+  /** Inner ring, about z″ (yaw), degrees. */
+  gamma: angle(40),
+};
+
+export interface GimbalState {
+  readonly alpha: number;
+  readonly beta: number;
+  readonly gamma: number;
+}
+
+export const DEG = Math.PI / 180;
+export const SEQ = 'XYZ' as const;
+
+/** The ring angles in radians, (α, β, γ). */
+export function anglesOf(s: GimbalState): [number, number, number] {
+  return [s.alpha * DEG, s.beta * DEG, s.gamma * DEG];
+}
+
+/** The orientation of the model in the middle: `fromEuler([α, β, γ], 'XYZ')`. */
+export function orientationOf(s: GimbalState): Quat {
+  return fromEuler(anglesOf(s), SEQ);
+}
+
+/** Distance from gimbal lock, degrees in [0, 90]: 0 means the inner and outer axes are aligned. */
+export function lockDistance(s: GimbalState): number {
+  return gimbalLock(orientationOf(s), SEQ) / DEG;
+}
+
+/** Below this distance from lock (degrees) the lesson calls the gimbal locked. */
+export const LOCKED_BELOW = 0.5;
+/** Below this (degrees) it warns that the gimbal is close to lock. */
+export const NEAR_BELOW = 15;
+
+/** `(a + 180) mod 360 − 180`, in (−180, 180]. */
+export function wrapDegrees(a: number): number {
+  const w = ((((a + 180) % 360) + 360) % 360) - 180;
+  return w === -180 ? 180 : w;
+}
+
+function distance(a: readonly number[], b: readonly number[]): number {
+  let s = 0;
+  for (let i = 0; i < 3; i++) s += Math.abs(wrapDegrees((a[i] ?? 0) - (b[i] ?? 0)));
+  return s;
+}
+
+/**
+ * The ring angles (degrees) that give orientation `q` and are closest to `previous`: what the
+ * gimbal's motors must do to follow `q`. Each orientation has two angle sets, (α, β, γ) and
+ * (α + 180°, 180° − β, γ + 180°); at lock only α + γ is fixed, and α is kept where it was.
+ */
+export function followAngles(
+  q: Quat,
+  previous: readonly [number, number, number],
+): [number, number, number] {
+  const raw: EulerAngles = toEuler(q, SEQ);
+  const [a, b, g] = raw.map((r) => r / DEG) as [number, number, number];
+  if (Math.abs(Math.abs(b) - 90) < 1e-7) {
+    // Locked: α and γ turn about one axis, so only their sum (β = 90°) or difference (β = −90°) is fixed.
+    const keep = previous[0];
+    const sign = b > 0 ? 1 : -1;
+    const combo = b > 0 ? a + g : g - a;
+    return [keep, b, wrapDegrees(combo - sign * keep)];
+  }
+  const one: [number, number, number] = [wrapDegrees(a), b, wrapDegrees(g)];
+  const two: [number, number, number] = [
+    wrapDegrees(a + 180),
+    wrapDegrees(180 - b),
+    wrapDegrees(g + 180),
+  ];
+  return distance(one, previous) <= distance(two, previous) ? one : two;
+}
