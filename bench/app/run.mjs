@@ -1,0 +1,269 @@
+/**
+ * App benchmark: `npm run bench:app [-- --no-build] [--runs=N]`.
+ * Builds, serves dist/ and drives the system Chromium through every lesson in the registry:
+ *  - input: main-thread cost of one control input, p50/p95 over N inputs on the lesson's first
+ *    range slider, 120 ms apart. From a Chromium trace, it is the busy time of the renderer main
+ *    thread's top-level tasks (the input handlers, the animation-frame callbacks with the WebGL
+ *    draw, style, layout, paint and commit) from the input until the next input; the idle wait
+ *    for vsync is not busy time, so it is excluded.
+ *  - animation: frame-to-frame times (p50/p95) and main-thread busy time per frame while the
+ *    lesson's Play button runs, if it has one.
+ *  - bytes: gzipped bytes transferred by a first visit (fresh browser context, empty cache).
+ */
+import { spawnSync } from 'node:child_process';
+import { cpus, loadavg } from 'node:os';
+import { chromium } from '@playwright/test';
+import { CHROMIUM_ARGS, findChromium, INSTALL_HINT } from '../../tests/e2e/chromium.mjs';
+import { startServer } from '../../tests/e2e/server.mjs';
+
+const args = process.argv.slice(2);
+const runs = Number(args.find((a) => a.startsWith('--runs='))?.slice(7) ?? 60);
+const executablePath = findChromium();
+if (!executablePath) {
+  console.error(INSTALL_HINT);
+  process.exit(1);
+}
+if (!args.includes('--no-build')) {
+  const build = spawnSync('npm', ['run', 'build', '--silent'], {
+    stdio: ['ignore', 'ignore', 'inherit'],
+  });
+  if (build.status !== 0) process.exit(build.status ?? 1);
+}
+
+const server = await startServer({ port: 0 });
+const base = `http://127.0.0.1:${server.address().port}/course/quaternions/`;
+const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
+
+const quantile = (values, q) => {
+  if (values.length === 0) return NaN;
+  const sorted = [...values].sort((a, b) => a - b);
+  const i = Math.min(sorted.length - 1, Math.max(0, Math.ceil(q * sorted.length) - 1));
+  return sorted[i];
+};
+const ms = (v) => (Number.isFinite(v) ? v.toFixed(2) : '–');
+const kb = (v) => (v / 1024).toFixed(1);
+
+async function firstVisit(hash) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await context.newPage();
+  const sizes = [];
+  page.on('requestfinished', (request) => {
+    sizes.push(request.sizes().then((s) => s.responseBodySize + s.responseHeadersSize));
+  });
+  await page.goto(`${base}${hash}`, { waitUntil: 'networkidle' });
+  if (hash) await page.locator('article[data-ready="true"]').waitFor();
+  await page.waitForLoadState('networkidle');
+  const bytes = (await Promise.all(sizes)).reduce((a, b) => a + b, 0);
+  const requests = sizes.length;
+  return { page, context, bytes, requests };
+}
+
+/** Runs in the page: N slider inputs, one every `gap` ms, each preceded by a user-timing mark. */
+function driveInputs([count, gap]) {
+  const slider = document.querySelector('.lesson-controls input[type="range"]');
+  if (!slider) return Promise.resolve(false);
+  const min = Number(slider.min || 0);
+  const max = Number(slider.max || 100);
+  const step = slider.step && slider.step !== 'any' ? Number(slider.step) : (max - min) / 100;
+  const steps = Math.max(2, Math.round((max - min) / step));
+  return new Promise((resolve) => {
+    let i = 0;
+    const next = () => {
+      if (i >= count) {
+        setTimeout(() => resolve(true), gap);
+        return;
+      }
+      performance.mark(`bench-input-${i}`);
+      slider.value = String(min + ((i * 7 + 1) % steps) * step);
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      i += 1;
+      setTimeout(next, gap);
+    };
+    setTimeout(next, gap);
+  });
+}
+
+const TRACE_CATEGORIES = [
+  'devtools.timeline',
+  'disabled-by-default-devtools.timeline',
+  'blink.user_timing',
+];
+
+/** The renderer main thread's top-level tasks, and the bench marks, from a Chromium trace. */
+function parseTrace(buffer) {
+  const events = JSON.parse(buffer.toString()).traceEvents ?? JSON.parse(buffer.toString());
+  const marks = events.filter(
+    (e) =>
+      typeof e.name === 'string' &&
+      e.name.startsWith('bench-input-') &&
+      (e.ph === 'R' || e.ph === 'I' || e.ph === 'n' || e.ph === 'b'),
+  );
+  // The page's renderer main thread: the one holding the marks, else the busiest CrRendererMain.
+  let main = marks[0] ? `${marks[0].pid}:${marks[0].tid}` : null;
+  if (!main) {
+    const renderers = new Set(
+      events
+        .filter(
+          (e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain',
+        )
+        .map((e) => `${e.pid}:${e.tid}`),
+    );
+    const counts = new Map();
+    for (const e of events) {
+      const key = `${e.pid}:${e.tid}`;
+      if (e.ph === 'X' && e.name === 'RunTask' && renderers.has(key))
+        counts.set(key, (counts.get(key) ?? 0) + 1);
+    }
+    main = [...counts.entries()].sort((a, b) => b[1] - a[1])[0]?.[0] ?? null;
+  }
+  const tasks = events
+    .filter((e) => e.ph === 'X' && e.name === 'RunTask' && `${e.pid}:${e.tid}` === main)
+    .map((e) => ({ start: e.ts / 1000, end: (e.ts + (e.dur ?? 0)) / 1000 }))
+    .sort((a, b) => a.start - b.start);
+  // Script work: the input handlers and the animation-frame callbacks (the stage's WebGL draw).
+  const scripts = events
+    .filter(
+      (e) =>
+        e.ph === 'X' &&
+        (e.name === 'EventDispatch' || e.name === 'FireAnimationFrame') &&
+        `${e.pid}:${e.tid}` === main,
+    )
+    .map((e) => ({ start: e.ts / 1000, end: (e.ts + (e.dur ?? 0)) / 1000 }));
+  const markTimes = [...new Map(marks.map((m) => [m.name, m.ts / 1000])).entries()]
+    .sort((a, b) => Number(a[0].slice(12)) - Number(b[0].slice(12)))
+    .map(([, t]) => t);
+  return { tasks, scripts, markTimes };
+}
+
+/** Busy time per input: the tasks from the one holding the mark until `window` ms later. */
+function inputCosts({ tasks, scripts, markTimes }, window) {
+  const within = (list, t) =>
+    list
+      .filter((span) => span.end >= t && span.start < t + window)
+      .reduce((sum, span) => sum + (span.end - span.start), 0);
+  return markTimes.map((t) => ({ total: within(tasks, t), script: within(scripts, t) }));
+}
+
+/** Runs in the page: frame-to-frame intervals for `seconds` while an animation plays. */
+function frameIntervals(seconds) {
+  return new Promise((resolve) => {
+    const intervals = [];
+    let last = 0;
+    const end = performance.now() + seconds * 1000;
+    const tick = (t) => {
+      if (last) intervals.push(t - last);
+      last = t;
+      if (performance.now() < end) requestAnimationFrame(tick);
+      else resolve(intervals);
+    };
+    requestAnimationFrame(tick);
+  });
+}
+
+const rows = [];
+const home = await firstVisit('');
+rows.push({ page: 'home (#/)', bytes: home.bytes, requests: home.requests });
+await home.context.close();
+
+const ids = await (async () => {
+  const context = await browser.newContext();
+  const page = await context.newPage();
+  await page.goto(base);
+  const list = await page
+    .locator('.lesson-card a')
+    .evaluateAll((as) => as.map((a) => a.getAttribute('href').slice(2)));
+  await context.close();
+  return list;
+})();
+
+for (const id of ids) {
+  const { page, context, bytes, requests } = await firstVisit(`#/${id}`);
+  const row = { page: id, bytes, requests };
+  const gap = 120;
+  await browser.startTracing(page, { categories: TRACE_CATEGORIES });
+  const drove = await page.evaluate(driveInputs, [runs, gap]);
+  const trace = parseTrace(await browser.stopTracing());
+  if (drove && trace.markTimes.length > 0) {
+    const costs = inputCosts(trace, gap - 10);
+    row.inputP50 = quantile(
+      costs.map((c) => c.total),
+      0.5,
+    );
+    row.inputP95 = quantile(
+      costs.map((c) => c.total),
+      0.95,
+    );
+    row.scriptP50 = quantile(
+      costs.map((c) => c.script),
+      0.5,
+    );
+    row.scriptP95 = quantile(
+      costs.map((c) => c.script),
+      0.95,
+    );
+  }
+  const play = page
+    .locator('.lesson-controls button[aria-pressed], .lesson-controls button')
+    .filter({ hasText: /play/i })
+    .first();
+  if ((await play.count()) > 0) {
+    const pressed = await play.getAttribute('aria-pressed');
+    if (pressed !== 'true') await play.click();
+    await page.waitForTimeout(300);
+    await browser.startTracing(page, { categories: TRACE_CATEGORIES });
+    const intervals = await page.evaluate(frameIntervals, 3);
+    const { tasks } = parseTrace(await browser.stopTracing());
+    const busy = tasks.reduce((sum, task) => sum + (task.end - task.start), 0);
+    row.frameP50 = quantile(intervals, 0.5);
+    row.frameP95 = quantile(intervals, 0.95);
+    row.workPerFrame = busy / Math.max(1, intervals.length);
+    if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
+  }
+  rows.push(row);
+  await context.close();
+}
+
+await browser.close();
+server.close();
+
+const header = [
+  'page',
+  'first visit (gz)',
+  'requests',
+  'input p50 ms',
+  'input p95 ms',
+  'script p50 ms',
+  'script p95 ms',
+  'anim frame p50 ms',
+  'anim frame p95 ms',
+  'anim main-thread ms/frame',
+];
+const table = rows.map((r) => [
+  r.page,
+  `${kb(r.bytes)} KB`,
+  String(r.requests),
+  ms(r.inputP50),
+  ms(r.inputP95),
+  ms(r.scriptP50),
+  ms(r.scriptP95),
+  ms(r.frameP50),
+  ms(r.frameP95),
+  ms(r.workPerFrame),
+]);
+const widths = header.map((h, i) => Math.max(h.length, ...table.map((row) => row[i].length)));
+const line = (cells) => `| ${cells.map((c, i) => c.padEnd(widths[i])).join(' | ')} |`;
+console.log(
+  `Load average ${loadavg()
+    .map((v) => v.toFixed(1))
+    .join(' ')} on ${cpus().length} CPUs.`,
+);
+console.log(
+  `Quaternion Lab app benchmark: Chromium ${browser.version?.() ?? ''} headless (SwiftShader WebGL), ${runs} inputs per lesson, 1280×800`,
+);
+console.log(line(header));
+console.log(`|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`);
+for (const row of table) console.log(line(row));
+console.log(
+  'input = main-thread busy time (top-level tasks in a Chromium trace) from the input event through the frame it causes; idle time waiting for vsync is not counted; script = input handlers + animation-frame callbacks (incl. the WebGL draw calls) alone.',
+);
+console.log('anim = while the lesson’s Play button runs (– = the lesson has no Play button yet).');
