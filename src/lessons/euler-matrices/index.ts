@@ -280,6 +280,10 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     stage.describe(
       `An airplane turned by the ${state.seq} angles ${names[0]} = ${degreesText(state.phi)}, ${names[1]} = ${degreesText(state.theta2)}, ${names[2]} = ${degreesText(state.psi)}: a turn of ${deg}° about the purple axis (${ax}), with its body axes x′, y′, z′.`,
     );
+    stage.element.dataset.modelMatrix = scene
+      .modelMatrix()
+      .map((v) => (Math.abs(v) < 5e-8 ? 0 : v).toFixed(7))
+      .join(',');
     stage.requestRender();
   };
 

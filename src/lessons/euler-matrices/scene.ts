@@ -26,6 +26,8 @@ export interface EulerSceneView {
 export interface EulerScene {
   readonly model: THREE.Group;
   update(view: EulerSceneView): void;
+  /** The airplane's world rotation as drawn, row-major 3×3 (for tests and the figure's data). */
+  modelMatrix(): number[];
   dispose(): void;
 }
 
@@ -199,6 +201,12 @@ export function createEulerScene(stage: Stage): EulerScene {
   return {
     model,
     update,
+    modelMatrix() {
+      model.updateWorldMatrix(true, false);
+      const e = model.matrixWorld.elements;
+      // three.js stores 4×4 column-major: row r, column c is e[4c + r].
+      return [e[0]!, e[4]!, e[8]!, e[1]!, e[5]!, e[9]!, e[2]!, e[6]!, e[10]!];
+    },
     dispose() {
       for (const a of bodyArrows) a.dispose();
       axisArrow.dispose();

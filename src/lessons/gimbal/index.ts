@@ -3,7 +3,7 @@
  * β = π/2 substitution (E11) and gimbal lock, and the orientation's quaternion, which has no
  * singularity (P8). One {@link GimbalState} drives the rings, the controls and every panel.
  */
-import { fromAxisAngle, multiply, rotateVector } from '../../math';
+import { fromAxisAngle, multiply } from '../../math';
 import type { Quat, Vec3 } from '../../math';
 import {
   controlRow,
@@ -23,24 +23,17 @@ import {
   NEAR_BELOW,
   followAngles,
   lockDistance,
+  lostAxisOf,
   orientationOf,
   schema,
   type GimbalState,
 } from './state';
 import './style.css';
 
-const X: Vec3 = { x: 1, y: 0, z: 0 };
-const Z: Vec3 = { x: 0, y: 0, z: 1 };
-
 const degreesText = (v: number, digits = 1): string =>
   `${Number(v.toFixed(digits))}°`.replace(/^-/, '\u2212');
 const angleFormat = (v: number): string =>
   `${degreesText(v)} (${(v * DEG).toFixed(3).replace(/^-/, '\u2212')} rad)`;
-
-/** The world direction no ring can turn about: perpendicular to the outer (x) and middle (y′) axles. */
-export function lostAxisOf(s: GimbalState): Vec3 {
-  return rotateVector(fromAxisAngle(X, s.alpha * DEG), Z);
-}
 
 /** The demo: a turn about the lost axis, there and back, every 4 s (amplitude 30°). */
 const DEMO_PERIOD = 4;
@@ -280,6 +273,10 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     stage.describe(
       `A 3-axis gimbal: the red outer ring at α = ${degreesText(state.alpha)}, the green middle ring at β = ${degreesText(state.beta)}, the blue inner ring at γ = ${degreesText(state.gamma)}, holding an airplane. ${locked ? 'The gimbal is locked: the inner and outer axles are aligned.' : `${degreesText(distance)} from gimbal lock.`}`,
     );
+    stage.element.dataset.modelMatrix = scene
+      .modelMatrix()
+      .map((v) => (Math.abs(v) < 5e-8 ? 0 : v).toFixed(7))
+      .join(',');
     stage.requestRender();
   };
 

@@ -39,6 +39,8 @@ export interface GimbalScene {
   readonly inner: THREE.Group;
   readonly model: THREE.Group;
   update(view: GimbalSceneView): void;
+  /** The airplane's world rotation as drawn, row-major 3×3 (for tests and the figure's data). */
+  modelMatrix(): number[];
   dispose(): void;
 }
 
@@ -214,6 +216,12 @@ export function createGimbalScene(stage: Stage): GimbalScene {
     middle,
     inner,
     model,
+    modelMatrix() {
+      model.updateWorldMatrix(true, false);
+      const e = model.matrixWorld.elements;
+      // three.js stores 4×4 column-major: row r, column c is e[4c + r].
+      return [e[0]!, e[4]!, e[8]!, e[1]!, e[5]!, e[9]!, e[2]!, e[6]!, e[10]!];
+    },
     update(view) {
       setAbout(outer, X, view.alpha);
       setAbout(middle, Y, view.beta);

@@ -6,8 +6,8 @@
  * URL params (LESSON_PARAMS in src/equations/errata.ts): `alpha`, `beta`, `gamma` in degrees, and
  * the panels' own `eq` / `printed`.
  */
-import { fromEuler, gimbalLock, toEuler } from '../../math';
-import type { EulerAngles, Quat } from '../../math';
+import { fromAxisAngle, fromEuler, gimbalLock, rotateVector, toEuler } from '../../math';
+import type { EulerAngles, Quat, Vec3 } from '../../math';
 import { numberParam } from '../../ui/url-state';
 
 const angle = (value: number) => numberParam({ default: value, min: -180, max: 180, digits: 2 });
@@ -87,4 +87,12 @@ export function followAngles(
     wrapDegrees(g + 180),
   ];
   return distance(one, previous) <= distance(two, previous) ? one : two;
+}
+
+/**
+ * The world direction no ring can turn about at lock: perpendicular to the outer axle (x) and the
+ * middle axle (R_x(α) y), i.e. R_x(α) z. At β = ±90° the inner axle is along x as well.
+ */
+export function lostAxisOf(s: GimbalState): Vec3 {
+  return rotateVector(fromAxisAngle({ x: 1, y: 0, z: 0 }, s.alpha * DEG), { x: 0, y: 0, z: 1 });
 }

@@ -1,0 +1,170 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { ERRATA } from '../../../src/equations';
+import { cross, dot3, fromAxisAngle, fromEuler, length, rotateVector } from '../../../src/math';
+import {
+  keyPanel,
+  lockPanel,
+  quaternionPanel,
+  rPanel,
+  textPanels,
+} from '../../../src/lessons/gimbal/equations';
+import {
+  followAngles,
+  lockDistance,
+  lostAxisOf,
+  orientationOf,
+  schema,
+  wrapDegrees,
+  type GimbalState,
+} from '../../../src/lessons/gimbal/state';
+import { readParams, writeParams } from '../../../src/ui/url-state';
+
+const DEG = Math.PI / 180;
+const angle = fc.double({ min: -180, max: 180, noNaN: true });
+const stateArb = fc.record({ alpha: angle, beta: angle, gamma: angle });
+
+describe('the gimbal state', () => {
+  it('round-trips α, β, γ through the URL and ignores an out-of-range angle', () => {
+    const s: GimbalState = { alpha: -12.5, beta: 90, gamma: 179.25 };
+    const params = new URLSearchParams();
+    writeParams(schema, s, params);
+    expect(readParams(schema, params).values).toEqual(s);
+    const bad = readParams(schema, new URLSearchParams('beta=270&alpha=5'));
+    expect(bad.invalid.map((p) => p.key)).toEqual(['beta']);
+    expect(bad.values.alpha).toBe(5);
+  });
+
+  it('is the intrinsic X-Y′-Z″ rotation R_x(α) R_y(β) R_z(γ)', () => {
+    fc.assert(
+      fc.property(stateArb, (s) => {
+        const q = fromAxisAngle({ x: 1, y: 0, z: 0 }, s.alpha * DEG);
+        const r = fromAxisAngle({ x: 0, y: 1, z: 0 }, s.beta * DEG);
+        const t = fromAxisAngle({ x: 0, y: 0, z: 1 }, s.gamma * DEG);
+        const v = { x: 0.3, y: -0.8, z: 0.5 };
+        const nested = rotateVector(q, rotateVector(r, rotateVector(t, v)));
+        expect(rotateVector(orientationOf(s), v)).toBeVec3(nested, 1e-12);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('measures the distance from lock: 0 at β = ±90°, 90° − |β| elsewhere', () => {
+    expect(lockDistance({ alpha: 20, beta: 90, gamma: 30 })).toBeCloseTo(0, 6);
+    expect(lockDistance({ alpha: 20, beta: -90, gamma: 30 })).toBeCloseTo(0, 6);
+    expect(lockDistance({ alpha: 20, beta: 30, gamma: 40 })).toBeCloseTo(60, 9);
+    expect(lockDistance({ alpha: 0, beta: 0, gamma: 0 })).toBeCloseTo(90, 9);
+  });
+
+  it('marks a lost axis perpendicular to every ring axle at lock', () => {
+    fc.assert(
+      fc.property(angle, angle, (alpha, gamma) => {
+        const s = { alpha, beta: 90, gamma };
+        const n = lostAxisOf(s);
+        const outer = { x: 1, y: 0, z: 0 };
+        const middle = rotateVector(fromAxisAngle(outer, alpha * DEG), { x: 0, y: 1, z: 0 });
+        const inner = rotateVector(fromEuler([alpha * DEG, 90 * DEG, 0], 'XYZ'), {
+          x: 0,
+          y: 0,
+          z: 1,
+        });
+        expect(Math.abs(dot3(n, outer))).toBeLessThan(1e-12);
+        expect(Math.abs(dot3(n, middle))).toBeLessThan(1e-12);
+        expect(Math.abs(dot3(n, inner))).toBeLessThan(1e-12);
+        // …and the inner axle lies along the outer one: that is the lock.
+        expect(length(cross(inner, outer))).toBeLessThan(1e-12);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('follows any orientation with ring angles that produce it, choosing the set nearest the last one', () => {
+    fc.assert(
+      fc.property(stateArb, stateArb, (target, previous) => {
+        const q = orientationOf(target);
+        const next = followAngles(q, [previous.alpha, previous.beta, previous.gamma]);
+        expect(orientationOf({ alpha: next[0], beta: next[1], gamma: next[2] })).toBeRotation(
+          q,
+          1e-9,
+        );
+      }),
+      { numRuns: 200 },
+    );
+    // Near the start of a small move the nearest set is the one the rings are already in.
+    const here: [number, number, number] = [20, 30, 40];
+    const near = followAngles(orientationOf({ alpha: 20.5, beta: 30.2, gamma: 39.9 }), here);
+    expect(near[0]).toBeCloseTo(20.5, 9);
+    expect(near[1]).toBeCloseTo(30.2, 9);
+    expect(near[2]).toBeCloseTo(39.9, 9);
+  });
+
+  it('keeps α where it was at lock and puts the whole of α + γ into γ', () => {
+    const q = orientationOf({ alpha: 20, beta: 90, gamma: 30 });
+    const next = followAngles(q, [20, 90, 30]);
+    expect(next[0]).toBe(20);
+    expect(next[1]).toBeCloseTo(90, 9);
+    expect(wrapDegrees(next[0] + next[2])).toBeCloseTo(50, 7);
+  });
+});
+
+describe('the gimbal panels', () => {
+  it('every corrected form holds for any ring angles', () => {
+    fc.assert(
+      fc.property(stateArb, (s) => {
+        for (const view of [...textPanels(s), keyPanel(s)])
+          expect(view.check.status, view.id).toBe('holds');
+      }),
+      { numRuns: 150 },
+    );
+  });
+
+  it('shows the printed R21 failing at the errata page’s case α = 40°, β = 30°, γ = 20° (E10)', () => {
+    const view = rPanel({ alpha: 40, beta: 30, gamma: 20 });
+    expect(view.erratum?.printed.check.status).toBe('fails');
+  });
+
+  it('shows the printed β = π/2 line failing while the simplified matrix holds (E11)', () => {
+    const view = lockPanel({ alpha: 20, beta: 90, gamma: 30 });
+    expect(view.check.status).toBe('holds');
+    expect(view.erratum?.printed.check.status).toBe('fails');
+    expect(view.notes?.[0]).toContain('only α + γ changes');
+  });
+
+  it('says when the scene is not at lock', () => {
+    expect(lockPanel({ alpha: 20, beta: 30, gamma: 30 }).notes?.[0]).toContain('β is 30°');
+  });
+
+  it('brings the quaternion back through the angles at lock, where only α + γ survives (P8)', () => {
+    const s = { alpha: 20, beta: 90, gamma: 30 };
+    const view = quaternionPanel(s);
+    expect(view.check.status).toBe('holds');
+    expect(view.notes?.[0]).toContain('α + γ = 50°');
+    // A wrong split whose sum differs is a different rotation: the check must fail.
+    expect(quaternionPanel(s, orientationOf(s), [20 * DEG, 90 * DEG, 40 * DEG]).check.status).toBe(
+      'fails',
+    );
+    // Any split with the same sum is the same rotation: the check holds, which is gimbal lock.
+    expect(quaternionPanel(s, orientationOf(s), [0, 90 * DEG, 50 * DEG]).check.status).toBe(
+      'holds',
+    );
+  });
+});
+
+describe('the errata page’s deep links into gimbal', () => {
+  const links = ERRATA.filter((e) => e.link.lesson === 'gimbal');
+
+  it('exist for E10, E11, P8 and M2', () => {
+    expect(links.map((e) => e.id).sort()).toEqual(['E10', 'E11', 'M2', 'P8']);
+  });
+
+  for (const entry of links) {
+    it(`${entry.id} opens on valid settings and a panel that shows the difference`, () => {
+      const { values, invalid } = readParams(schema, new URLSearchParams(entry.link.params));
+      expect(invalid).toEqual([]);
+      const view = textPanels(values).find((v) => v.id === entry.link.equation);
+      expect(view, `panel ${entry.link.equation}`).toBeDefined();
+      expect(view!.check.status).toBe('holds');
+      if (entry.link.printed) expect(view!.erratum?.printed.check.status).toBe('fails');
+    });
+  }
+});
