@@ -1,0 +1,176 @@
+/**
+ * The rotation-proof lesson's panels (§2.2): Thm 2.2.1 on r, Thm 2.2.2 on the figure's vector, and
+ * one panel per case of the proof. Each case panel computes r q r* with the math module and
+ * compares it with the proof's own closed form; the typos of cases 2 and 3 (ERRATA.md "Typos") are
+ * shown corrected, with the printed wording one switch away.
+ */
+import {
+  checkResidual,
+  formatPlain,
+  num,
+  pureTex,
+  quatTex,
+  thm221,
+  thm222,
+  vecDistance,
+  type EquationView,
+} from '../../equations';
+import { add3, cross, dot3, length, multiply, pure, scale3, vectorPart } from '../../math';
+import type { Vec3 } from '../../math';
+import { applyR, caseVector, decompose, rad, rotor, type ProofState } from './state';
+
+const T = String.raw;
+
+function vecScale(...vs: readonly Vec3[]): number {
+  return Math.max(0, ...vs.flatMap((v) => [Math.abs(v.x), Math.abs(v.y), Math.abs(v.z)]));
+}
+
+/** Thm 2.2.1 on r: its polar form, recovered by the math module's `toPolar`. */
+export function polarView(s: ProofState): EquationView {
+  const view = thm221(rotor(s));
+  const notes = [...(view.notes ?? [])];
+  if (s.theta > 180) {
+    notes.push(
+      `θ = ${formatPlain(s.theta)}° is above 180°, so the polar form reads the same r with θ′ = ${formatPlain(360 - s.theta)}° about −u: the same rotation (erratum E12: −r is not the opposite rotation).`,
+    );
+  }
+  return { ...view, notes };
+}
+
+/** Thm 2.2.2 on the vector the figure shows (the selected case's q). */
+export function theoremView(s: ProofState): EquationView {
+  const view = thm222(rotor(s), pure(caseVector(s).vector));
+  return {
+    ...view,
+    notes: [
+      'u must be a pure unit quaternion (u² = −1); the lesson normalises the axis you set.',
+      'The rotation angle is 2θ, twice the θ in r = cos θ + u sin θ.',
+    ],
+  };
+}
+
+/** Case 1: q = u, and R u = cos²θ u − sin²θ u³ = u. */
+export function case1View(s: ProofState): EquationView {
+  const r = rotor(s);
+  const t = rad(s.theta);
+  const u = s.u;
+  const ru = applyR(r, u);
+  const u3 = vectorPart(multiply(multiply(pure(u), pure(u)), pure(u)));
+  const expanded = add3(scale3(u, Math.cos(t) ** 2), scale3(u3, -(Math.sin(t) ** 2)));
+  const residual = Math.max(vecDistance(ru, u), vecDistance(expanded, u));
+  return {
+    id: 'case1',
+    label: 'Case 1',
+    title: 'q = u: the axis stays put',
+    symbolic: T`\begin{aligned} R\mathbf{u} &= \mathbf{r}\mathbf{u}\mathbf{r}^* = (\cos\theta + \mathbf{u}\sin\theta)\,\mathbf{u}\,(\cos\theta - \mathbf{u}\sin\theta) \\ &= \cos^2\theta\,\mathbf{u} - \sin^2\theta\,\mathbf{u}^3 = \cos^2\theta\,\mathbf{u} - \sin^2\theta\,(-\mathbf{u}) = \mathbf{u} \end{aligned}`,
+    substituted: T`\begin{aligned} \mathbf{u} &= ${pureTex(u)}, \quad \mathbf{u}^3 = ${pureTex(u3)} \\ \mathbf{r}\mathbf{u}\mathbf{r}^* &= ${pureTex(ru)} \\ \cos^2\theta\,\mathbf{u} - \sin^2\theta\,\mathbf{u}^3 &= ${num(Math.cos(t) ** 2)}\,\mathbf{u} + ${num(Math.sin(t) ** 2)}\,\mathbf{u} = ${pureTex(expanded)} \end{aligned}`,
+    check: checkResidual(residual, 1),
+    notes: ['u³ = −u because u² = −1 for a pure unit quaternion (Eq 4 with q = r = u).'],
+  };
+}
+
+/** Case 2: q ⟂ u. The products uq, qu, uqu and the closed form cos 2θ q + sin 2θ (u × q). */
+export function case2View(s: ProofState): EquationView {
+  const r = rotor(s);
+  const t = rad(s.theta);
+  const u = s.u;
+  const { vector: q } = caseVector({ ...s, case: '2' });
+  const rq = applyR(r, q);
+  const uq = multiply(pure(u), pure(q));
+  const qu = multiply(pure(q), pure(u));
+  const uqu = multiply(uq, pure(u));
+  const uxq = cross(u, q);
+  const closed = add3(scale3(q, Math.cos(2 * t)), scale3(uxq, Math.sin(2 * t)));
+  const scale = Math.max(1, vecScale(q, rq, closed));
+  // The proof's steps, each checked: uq = u × q (no scalar part), uqu = q, and Rq = closed form.
+  const residual = Math.max(
+    Math.abs(uq.w),
+    vecDistance(vectorPart(uq), uxq),
+    Math.abs(uqu.w),
+    vecDistance(vectorPart(uqu), q),
+    vecDistance(rq, closed),
+  );
+  const symbolic = (lhs: string) =>
+    T`\begin{aligned} ${lhs} &= \mathbf{r}\mathbf{q}\mathbf{r}^* = \cos^2\theta\,\mathbf{q} + \mathbf{u}\mathbf{q}\cos\theta\sin\theta - \mathbf{q}\mathbf{u}\cos\theta\sin\theta - \mathbf{u}\mathbf{q}\mathbf{u}\sin^2\theta \\ \mathbf{u}\mathbf{q} &= -(\mathbf{u}\cdot\mathbf{q}) + (\mathbf{u}\times\mathbf{q}) = \mathbf{u}\times\mathbf{q}, \quad \mathbf{q}\mathbf{u} = -(\mathbf{u}\times\mathbf{q}), \quad \mathbf{u}\mathbf{q}\mathbf{u} = \mathbf{q} \\ R\mathbf{q} &= \cos^2\theta\,\mathbf{q} + 2\cos\theta\sin\theta\,(\mathbf{u}\times\mathbf{q}) - \sin^2\theta\,\mathbf{q} = \cos(2\theta)\,\mathbf{q} + \sin(2\theta)\,(\mathbf{u}\times\mathbf{q}) \end{aligned}`;
+  const substituted = (lhs: string, value: Vec3) =>
+    T`\begin{aligned} \mathbf{q} &= ${pureTex(q)}, \quad \mathbf{u}\cdot\mathbf{q} = ${num(dot3(u, q))} \\ \mathbf{u}\mathbf{q} &= ${quatTex(uq)}, \quad \mathbf{q}\mathbf{u} = ${quatTex(qu)} \\ \mathbf{u}\mathbf{q}\mathbf{u} &= ${quatTex(uqu)} \\ \mathbf{r}\mathbf{q}\mathbf{r}^* &= ${pureTex(rq)} \\ ${lhs} &= ${pureTex(value)} \end{aligned}`;
+  const closedLine = T`\cos(2\theta)\,\mathbf{q} + \sin(2\theta)\,(\mathbf{u}\times\mathbf{q})`;
+  return {
+    id: 'case2',
+    label: 'Case 2',
+    title: 'q ⟂ u: q turns by 2θ',
+    symbolic: symbolic(T`R\mathbf{q}`),
+    substituted: substituted(closedLine, closed),
+    check: checkResidual(residual, scale),
+    notes: [
+      'The paper writes “R u = r q r*” at the start of case 2; it means R q.',
+      'Rq = cos(2θ) q + sin(2θ) (u × q) is q turned by 2θ about u: q and u × q span the plane across u, like i and j span the plane across k.',
+    ],
+    erratum: {
+      id: 'T3',
+      printedNote: T`R\mathbf{u} = \mathbf{r}\mathbf{q}\mathbf{r}^*`,
+      printed: {
+        symbolic: symbolic(T`R\mathbf{u}`),
+        substituted: substituted(T`R\mathbf{u} = \mathbf{r}\mathbf{u}\mathbf{r}^*`, applyR(r, u)),
+        check: checkResidual(vecDistance(applyR(r, u), rq), scale),
+      },
+    },
+  };
+}
+
+/** Case 3: any q = q∥ + q⊥; by linearity Rq = q∥ + cos 2θ q⊥ + sin 2θ (u × q⊥). */
+export function case3View(s: ProofState): EquationView {
+  const r = rotor(s);
+  const t = rad(s.theta);
+  const u = s.u;
+  const q = s.q;
+  const { parallel, perpendicular } = decompose(q, u);
+  const rq = applyR(r, q);
+  const rPar = applyR(r, parallel);
+  const rPerp = applyR(r, perpendicular);
+  const closed = add3(
+    parallel,
+    add3(scale3(perpendicular, Math.cos(2 * t)), scale3(cross(u, perpendicular), Math.sin(2 * t))),
+  );
+  const scale = Math.max(1, vecScale(q, rq, closed));
+  const residual = Math.max(vecDistance(rq, closed), vecDistance(rq, add3(rPar, rPerp)));
+  return {
+    id: 'case3',
+    label: 'Case 3',
+    title: 'Any q: the sum of cases 1 and 2',
+    symbolic: T`\begin{aligned} \mathbf{q} &= \mathbf{q}_\parallel + \mathbf{q}_\perp, \quad \mathbf{q}_\parallel = (\mathbf{q}\cdot\mathbf{u})\,\mathbf{u} \\ R\mathbf{q} &= R\mathbf{q}_\parallel + R\mathbf{q}_\perp = \mathbf{q}_\parallel + \cos(2\theta)\,\mathbf{q}_\perp + \sin(2\theta)\,(\mathbf{u}\times\mathbf{q}_\perp) \end{aligned}`,
+    substituted: T`\begin{aligned} \mathbf{q}_\parallel &= ${pureTex(parallel)}, \quad \mathbf{q}_\perp = ${pureTex(perpendicular)} \\ R\mathbf{q}_\parallel + R\mathbf{q}_\perp &= ${pureTex(add3(rPar, rPerp))} \\ \mathbf{q}_\parallel + \cos(2\theta)\,\mathbf{q}_\perp + \sin(2\theta)\,(\mathbf{u}\times\mathbf{q}_\perp) &= ${pureTex(closed)} \\ \mathbf{r}\mathbf{q}\mathbf{r}^* &= ${pureTex(rq)} \end{aligned}`,
+    check: checkResidual(residual, scale),
+    notes: [
+      'R is linear, so it is enough to know what it does to u and to two vectors perpendicular to u: a basis of 3D space.',
+      'The paper’s “when u = q and u is perpendicular to u” means the two cases already proved, q = u and q ⟂ u.',
+    ],
+    erratum: {
+      id: 'T4',
+      printedNote: T`\text{“when } \mathbf{u} = \mathbf{q} \text{ and } \mathbf{u} \text{ is perpendicular to } \mathbf{u}\text{”}`,
+      printed: {
+        symbolic: T`\text{the two cases: } \mathbf{u} = \mathbf{q} \ \text{ and } \ \mathbf{u} \perp \mathbf{u}`,
+        substituted: T`\mathbf{u}\cdot\mathbf{u} = ${num(dot3(u, u))} \neq 0: \ \text{no vector is perpendicular to itself}`,
+        check: checkResidual(Math.abs(dot3(u, u)), 1),
+      },
+    },
+  };
+}
+
+/** The angle R turned q⊥ by, measured from the vectors (not from θ), in radians in [0, 2π). */
+export function measuredTurn(s: ProofState): number | null {
+  const { perpendicular } = decompose(caseVector(s).vector, s.u);
+  if (length(perpendicular) <= 1e-9) return null;
+  const turned = decompose(applyR(rotor(s), perpendicular), s.u).perpendicular;
+  const angle = Math.atan2(dot3(cross(perpendicular, turned), s.u), dot3(perpendicular, turned));
+  return angle < 0 ? angle + 2 * Math.PI : angle;
+}
+
+/** Every panel, in the paper's order. */
+export const panels = (s: ProofState): EquationView[] => [
+  polarView(s),
+  theoremView(s),
+  case1View(s),
+  case2View(s),
+  case3View(s),
+];

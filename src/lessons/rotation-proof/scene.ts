@@ -1,0 +1,213 @@
+/**
+ * The rotation-proof scene: the axis u (reddish purple), the vector q (orange) and its image R q =
+ * r q r* (bluish green). For a general q (case 3) the figure splits q into q∥ along u and q⊥ across
+ * it (faint orange), draws the circle that q⊥'s tip travels on, and an arc labelled 2θ from q⊥ to
+ * R q⊥: the angle the rotation turns by, twice the θ in r.
+ */
+import * as THREE from 'three';
+import { length } from '../../math';
+import type { Vec3 } from '../../math';
+import { createArrow } from '../../render/arrow';
+import { createLabel } from '../../render/axes';
+import type { Stage } from '../../render/stage';
+import { applyR, caseVector, decompose, rotor, type ProofState } from './state';
+
+export const COLORS = {
+  axis: '#CC79A7',
+  q: '#E69F00',
+  image: '#009E73',
+  arc: '#555b66',
+} as const;
+
+/** World length of the longest vector drawn (q, or u when q is short). */
+const FIT = 1.35;
+
+export function sceneScale(s: ProofState): number {
+  return FIT / Math.max(length(caseVector(s).vector), 1);
+}
+
+export interface ProofScene {
+  update(state: ProofState): void;
+  dispose(): void;
+}
+
+function v3(v: Vec3, k = 1): THREE.Vector3 {
+  return new THREE.Vector3(v.x * k, v.y * k, v.z * k);
+}
+
+export function createProofScene(stage: Stage): ProofScene {
+  const group = new THREE.Group();
+  group.name = 'rotation-proof';
+  stage.scene.add(group);
+
+  const axis = createArrow({ color: COLORS.axis, radius: 0.026 });
+  const axisBackGeometry = new THREE.CylinderGeometry(0.012, 0.012, 1, 10).translate(0, -0.5, 0);
+  const axisBackMaterial = new THREE.MeshBasicMaterial({
+    color: COLORS.axis,
+    transparent: true,
+    opacity: 0.45,
+  });
+  const axisBack = new THREE.Mesh(axisBackGeometry, axisBackMaterial);
+  const q = createArrow({ color: COLORS.q, radius: 0.032 });
+  const image = createArrow({ color: COLORS.image, radius: 0.032 });
+  const qPar = createArrow({ color: COLORS.q, radius: 0.018, opacity: 0.45 });
+  const qPerp = createArrow({ color: COLORS.q, radius: 0.018, opacity: 0.45 });
+  const imagePerp = createArrow({ color: COLORS.image, radius: 0.018, opacity: 0.45 });
+  group.add(
+    axis.object,
+    axisBack,
+    q.object,
+    image.object,
+    qPar.object,
+    qPerp.object,
+    imagePerp.object,
+  );
+
+  // The circle q⊥'s tip moves on, and the arc of 2θ on it.
+  const circleMaterial = new THREE.MeshBasicMaterial({
+    color: COLORS.arc,
+    transparent: true,
+    opacity: 0.35,
+  });
+  const circle = new THREE.Mesh(new THREE.BufferGeometry(), circleMaterial);
+  const arcMaterial = new THREE.MeshStandardMaterial({ color: COLORS.arc, roughness: 0.5 });
+  const arc = new THREE.Mesh(new THREE.BufferGeometry(), arcMaterial);
+  const frame = new THREE.Group();
+  frame.add(circle, arc);
+  group.add(frame);
+
+  const uLabel = createLabel('u', [0, 0, 0], { color: COLORS.axis, className: 'rp-label' });
+  const qLabel = createLabel('q', [0, 0, 0], { color: COLORS.q, className: 'rp-label' });
+  const imageLabel = createLabel('Rq', [0, 0, 0], { color: COLORS.image, className: 'rp-label' });
+  const angleLabel = createLabel('2θ', [0, 0, 0], { className: 'rp-label rp-angle' });
+  const parLabel = createLabel('q∥', [0, 0, 0], {
+    color: COLORS.q,
+    className: 'rp-label rp-small',
+  });
+  const perpLabel = createLabel('q⊥', [0, 0, 0], {
+    color: COLORS.q,
+    className: 'rp-label rp-small',
+  });
+  group.add(uLabel, qLabel, imageLabel, angleLabel, parLabel, perpLabel);
+
+  const basis = new THREE.Matrix4();
+  const up = new THREE.Vector3(0, 1, 0);
+  let circleKey = '';
+  let arcKey = '';
+
+  const place = (label: THREE.Object3D, at: THREE.Vector3, push: number): void => {
+    const l = at.length();
+    label.visible = l > 1e-9;
+    if (l > 1e-9) label.position.copy(at).multiplyScalar((l + push) / l);
+  };
+
+  return {
+    update(state) {
+      const k = sceneScale(state);
+      const u = v3(state.u);
+      const { vector } = caseVector(state);
+      const r = rotor(state);
+      const rv = applyR(r, vector);
+      const { parallel, perpendicular } = decompose(vector, state.u);
+      const turned = decompose(rv, state.u).perpendicular;
+
+      axis.set(u.clone().multiplyScalar(1.75));
+      axisBack.quaternion.setFromUnitVectors(up, u);
+      axisBack.scale.set(1, 1.4, 1);
+      place(uLabel, u.clone().multiplyScalar(1.75), 0.18);
+
+      const qv = v3(vector, k);
+      const iv = v3(rv, k);
+      const pv = v3(parallel, k);
+      const perp = v3(perpendicular, k);
+      const tperp = v3(turned, k);
+      q.set(qv);
+      image.set(iv);
+      place(qLabel, qv, 0.16);
+      place(imageLabel, iv, 0.2);
+
+      const along = state.case === '1';
+      const showSplit = state.case === '3' && perp.length() > 1e-6 && pv.length() > 1e-6;
+      qPar.object.visible = showSplit;
+      qPerp.object.visible = showSplit;
+      imagePerp.object.visible = showSplit;
+      parLabel.visible = showSplit;
+      perpLabel.visible = showSplit;
+      if (showSplit) {
+        qPar.set(pv);
+        qPerp.set(perp, pv);
+        imagePerp.set(tperp, pv);
+        parLabel.position.copy(pv).add(perp.clone().multiplyScalar(-0.18));
+        perpLabel.position.copy(pv).add(perp.clone().multiplyScalar(0.55));
+      }
+      // In case 1 the image is the vector itself: label both at one tip.
+      qLabel.element.textContent = along ? 'q = u' : 'q';
+      imageLabel.element.textContent = along ? 'Rq = q' : 'Rq';
+      if (along) imageLabel.visible = false;
+
+      const radius = perp.length();
+      const hasCircle = radius > 1e-6 && !along;
+      frame.visible = hasCircle;
+      angleLabel.visible = false;
+      if (hasCircle) {
+        const e1 = perp.clone().normalize();
+        const e2 = new THREE.Vector3().crossVectors(u, e1);
+        basis.makeBasis(e1, e2, u);
+        frame.quaternion.setFromRotationMatrix(basis);
+        frame.position.copy(pv);
+        const nextCircle = radius.toFixed(4);
+        if (nextCircle !== circleKey) {
+          circle.geometry.dispose();
+          circle.geometry = new THREE.TorusGeometry(radius, 0.008, 6, 96);
+          circleKey = nextCircle;
+        }
+        // The turn from q⊥ to R q⊥ about u, in [0, 2π): exactly 2θ modulo 2π.
+        let turn = Math.atan2(
+          new THREE.Vector3().crossVectors(perp, tperp).dot(u),
+          perp.dot(tperp),
+        );
+        if (turn < 0) turn += 2 * Math.PI;
+        const arcRadius = radius * 0.55;
+        const nextArc = `${arcRadius.toFixed(4)}|${turn.toFixed(4)}`;
+        if (nextArc !== arcKey) {
+          arc.geometry.dispose();
+          arc.geometry =
+            turn > 1e-4
+              ? new THREE.TorusGeometry(arcRadius, 0.016, 8, 64, turn)
+              : new THREE.BufferGeometry();
+          arcKey = nextArc;
+        }
+        arc.visible = turn > 1e-4;
+        if (turn > 1e-4) {
+          const mid = e1
+            .clone()
+            .multiplyScalar(Math.cos(turn / 2))
+            .add(e2.clone().multiplyScalar(Math.sin(turn / 2)))
+            .multiplyScalar(arcRadius + 0.16)
+            .add(pv);
+          angleLabel.position.copy(mid);
+          angleLabel.visible = true;
+          angleLabel.element.textContent = `2θ = ${Math.round((turn * 180) / Math.PI)}°`;
+        }
+      }
+
+      stage.describe(
+        along
+          ? 'Case 1: the axis u (purple) and q = u along it; R leaves u where it is.'
+          : `The axis u (purple), the vector q (orange) and its image Rq (green), turned by 2θ = ${Math.round((((2 * state.theta) % 360) + 360) % 360)}° about u.`,
+      );
+      stage.requestRender();
+    },
+    dispose() {
+      for (const a of [axis, q, image, qPar, qPerp, imagePerp]) a.dispose();
+      axisBackGeometry.dispose();
+      axisBackMaterial.dispose();
+      circle.geometry.dispose();
+      circleMaterial.dispose();
+      arc.geometry.dispose();
+      arcMaterial.dispose();
+      group.clear();
+      group.removeFromParent();
+    },
+  };
+}

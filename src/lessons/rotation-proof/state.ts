@@ -1,0 +1,178 @@
+/**
+ * The rotation-proof lesson's state and URL schema. One `ProofState` drives the scene, the readout
+ * and the panels: the half-angle θ and the axis u of `r = cos θ + u sin θ`, a vector q (the pure
+ * quaternion that R turns), and which case of the proof of Thm 2.2.2 the figure follows.
+ */
+import {
+  add3,
+  conjugate,
+  cross,
+  dot3,
+  length,
+  multiply,
+  normalize3,
+  perpendicular3,
+  pure,
+  quat,
+  scale3,
+  sub3,
+  vec3,
+  vectorPart,
+} from '../../math';
+import type { Quat, Vec3 } from '../../math';
+import { enumParam, vec3Param, type ParamSpec } from '../../ui/url-state';
+
+export const CASES = ['1', '2', '3'] as const;
+export type ProofCase = (typeof CASES)[number];
+
+export interface ProofState {
+  /** θ in degrees, in [0, 360): r = cos θ + u sin θ turns vectors by 2θ. */
+  readonly theta: number;
+  /** The rotation axis, a unit vector (the URL may carry any non-zero vector; it is normalised). */
+  readonly u: Vec3;
+  /** The vector that R turns in case 3 (cases 1 and 2 derive theirs from it and u). */
+  readonly q: Vec3;
+  readonly case: ProofCase;
+}
+
+/** θ modulo 360° in [0, 360): r(θ + 360°) = r(θ) exactly, so nothing is lost. */
+export function wrapDegrees(deg: number): number {
+  const w = ((deg % 360) + 360) % 360;
+  return w === 360 ? 0 : w;
+}
+
+/** θ in degrees: any number from −360 to 360 in the URL, shown and kept in [0, 360). */
+const thetaParam: ParamSpec<number> = {
+  default: 30,
+  expects: 'an angle in degrees from −360 to 360',
+  parse(raw) {
+    const text = raw.trim().replace(/\u2212/g, '-');
+    if (!/^[+-]?(\d+\.?\d*|\.\d+)$/.test(text)) return undefined;
+    const v = Number(text);
+    return Number.isFinite(v) && v >= -360 && v <= 360 ? wrapDegrees(v) : undefined;
+  },
+  format: (v) => String(Math.round(v * 100) / 100),
+};
+
+/** The axis u: any non-zero vector, normalised on read (Thm 2.2.2 needs a pure *unit* quaternion). */
+const axisParam: ParamSpec<Vec3> = (() => {
+  const raw = vec3Param({
+    default: vec3(0, 0, 1),
+    min: -1000,
+    max: 1000,
+    digits: 4,
+    nonZero: true,
+  });
+  return {
+    default: normalize3(vec3(0.2, 0.3, 1)),
+    expects: raw.expects,
+    parse(text) {
+      const v = raw.parse(text);
+      return v ? normalize3(v) : undefined;
+    },
+    format: raw.format,
+  };
+})();
+
+export const Q_MIN = -3;
+export const Q_MAX = 3;
+
+export const schema = {
+  theta: thetaParam,
+  u: axisParam,
+  q: vec3Param({ default: vec3(0.3, -1.1, 0.6), min: Q_MIN, max: Q_MAX, digits: 3 }),
+  case: enumParam(CASES, '3'),
+};
+
+export const DEFAULT_STATE: ProofState = {
+  theta: schema.theta.default,
+  u: schema.u.default,
+  q: schema.q.default,
+  case: '3',
+};
+
+export const rad = (deg: number): number => (deg * Math.PI) / 180;
+
+/** r = cos θ + u sin θ, built as the paper writes it (u must be unit for r to be unit). */
+export function rotor(s: ProofState): Quat {
+  const t = rad(s.theta);
+  const sin = Math.sin(t);
+  return quat(Math.cos(t), s.u.x * sin, s.u.y * sin, s.u.z * sin);
+}
+
+/** R q = r q r*, the math module's products, as a vector. */
+export function applyR(r: Quat, v: Vec3): Vec3 {
+  return vectorPart(multiply(multiply(r, pure(v)), conjugate(r)));
+}
+
+/** q split along and across u: q = q∥ + q⊥ with q∥ = (q·u)u. */
+export function decompose(q: Vec3, u: Vec3): { parallel: Vec3; perpendicular: Vec3 } {
+  const parallel = scale3(u, dot3(q, u));
+  return { parallel, perpendicular: sub3(q, parallel) };
+}
+
+/** Below this length, q has no perpendicular part to speak of (it lies along u). */
+export const ALONG_AXIS = 1e-9;
+
+/**
+ * The vector each case of the proof looks at: case 1 takes q = u, case 2 takes the part of q
+ * perpendicular to u (or, when q lies along u, a perpendicular vector of the same length), case 3
+ * takes q itself.
+ */
+export function caseVector(s: ProofState): { vector: Vec3; substituted: boolean } {
+  if (s.case === '1') return { vector: s.u, substituted: false };
+  if (s.case === '2') {
+    const { perpendicular } = decompose(s.q, s.u);
+    if (length(perpendicular) > ALONG_AXIS) return { vector: perpendicular, substituted: false };
+    const size = length(s.q) > ALONG_AXIS ? length(s.q) : 1;
+    return { vector: scale3(perpendicular3(s.u), size), substituted: true };
+  }
+  return { vector: s.q, substituted: false };
+}
+
+/** The note under the case selector for what the figure is showing. */
+export function caseNote(s: ProofState): string {
+  const { substituted } = caseVector(s);
+  if (s.case === '1') return 'Case 1: q = u. The figure uses u itself; R leaves it where it is.';
+  if (s.case === '2') {
+    return substituted
+      ? 'Case 2: q ⟂ u. Your q lies along u, so it has no perpendicular part: the figure uses a vector of the same length perpendicular to u instead.'
+      : 'Case 2: q ⟂ u. The figure uses the part of your q perpendicular to u; R turns it by 2θ in the plane across u.';
+  }
+  return length(s.q) === 0
+    ? 'Case 3: q = 0, and R maps 0 to 0. Move a q slider to see it turn.'
+    : 'Case 3: any q. It is the sum q∥ + q⊥ of a part along u (case 1: fixed) and a part across u (case 2: turned by 2θ).';
+}
+
+/** Rodrigues' rotation of v by `angle` about the unit axis u: independent of quaternions. */
+export function rodrigues(u: Vec3, v: Vec3, angle: number): Vec3 {
+  const c = Math.cos(angle);
+  const s = Math.sin(angle);
+  return add3(add3(scale3(v, c), scale3(cross(u, v), s)), scale3(u, (1 - c) * dot3(u, v)));
+}
+
+/** Axis direction as azimuth and elevation in degrees (for the two axis sliders). */
+export function axisAngles(u: Vec3): { azimuth: number; elevation: number } {
+  const elevation = (Math.asin(Math.max(-1, Math.min(1, u.z))) * 180) / Math.PI;
+  const azimuth = Math.hypot(u.x, u.y) < 1e-12 ? 0 : (Math.atan2(u.y, u.x) * 180) / Math.PI;
+  return { azimuth, elevation };
+}
+
+export function axisFromAngles(azimuthDeg: number, elevationDeg: number): Vec3 {
+  const a = rad(azimuthDeg);
+  const e = rad(elevationDeg);
+  return vec3(Math.cos(e) * Math.cos(a), Math.cos(e) * Math.sin(a), Math.sin(e));
+}
+
+export interface AxisPreset {
+  readonly id: string;
+  readonly label: string;
+  readonly u: Vec3;
+}
+
+export const AXIS_PRESETS: readonly AxisPreset[] = [
+  { id: 'i', label: 'u = i', u: vec3(1, 0, 0) },
+  { id: 'j', label: 'u = j', u: vec3(0, 1, 0) },
+  { id: 'k', label: 'u = k', u: vec3(0, 0, 1) },
+  { id: 'tilted', label: 'Tilted', u: schema.u.default },
+];
