@@ -80,6 +80,7 @@ export {
   determinant,
   ORTHOGONALITY_TOLERANCE,
 } from './mat3';
+export type { Mat3Out } from './mat3';
 
 export {
   fromEuler,

@@ -81,22 +81,58 @@ function sphericalBlend(
  * including `b = ±a`.
  */
 export function slerp(a: Quat, b: Quat, t: number): Quat {
-  let bw = b.w,
-    bx = b.x,
-    by = b.y,
-    bz = b.z;
-  if (a.w * bw + a.x * bx + a.y * by + a.z * bz < 0) {
+  const aw = a.w;
+  const ax = a.x;
+  const ay = a.y;
+  const az = a.z;
+  let bw = b.w;
+  let bx = b.x;
+  let by = b.y;
+  let bz = b.z;
+  let d = aw * bw + ax * bx + ay * by + az * bz;
+  if (d < 0) {
     bw = -bw;
     bx = -bx;
     by = -by;
     bz = -bz;
+    d = -d;
   }
   if (t === 0) return a;
   if (t === 1) return { w: bw, x: bx, y: by, z: bz };
-  const omega = arc(a.w, a.x, a.y, a.z, bw, bx, by, bz);
-  // NaN here means components so large their squares overflowed; slerp is about directions.
-  if (omega !== omega) return slerp(normalize(a), normalize(b), t);
-  return renormalize(sphericalBlend(a.w, a.x, a.y, a.z, bw, bx, by, bz, t, omega, arcSin));
+  let omega: number;
+  let sinOmega: number;
+  if (d < 0.7) {
+    // Ω > 0.79 rad: acos and √(1 - d²) are well conditioned here (error ≤ 2e-16 / sin Ω).
+    omega = Math.acos(d);
+    sinOmega = Math.sqrt(1 - d * d);
+  } else {
+    // Small arcs: acos(d) would lose half the digits, so use Ω = 2 atan2(|a - b|, |a + b|).
+    omega = arc(aw, ax, ay, az, bw, bx, by, bz);
+    sinOmega = arcSin;
+    // NaN means squares overflowed or underflowed (inputs far from unit): slerp is about directions.
+    if (omega !== omega) return slerp(normalize(a), normalize(b), t);
+  }
+  let ka: number;
+  let kb: number;
+  if (sinOmega === 0) {
+    ka = 1 - t;
+    kb = t;
+  } else {
+    const inv = 1 / sinOmega;
+    ka = Math.sin((1 - t) * omega) * inv;
+    kb = Math.sin(t * omega) * inv;
+  }
+  const w = ka * aw + kb * bw;
+  const x = ka * ax + kb * bx;
+  const y = ka * ay + kb * by;
+  const z = ka * az + kb * bz;
+  // One Newton step for 1/|q| pulls the few-ulp rounding drift back onto the unit sphere.
+  const e = w * w + x * x + y * y + z * z - 1;
+  if (e < 1e-6 && e > -1e-6) {
+    const f = 1 - 0.5 * e;
+    return { w: w * f, x: x * f, y: y * f, z: z * f };
+  }
+  return normalize({ w, x, y, z });
 }
 
 /**

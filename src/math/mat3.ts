@@ -3,31 +3,46 @@
  */
 import type { Mat3, Quat, Vec3 } from './types';
 
+/** A writable 9-number buffer that {@link toMatrix} can fill (e.g. `new Float64Array(9)`). */
+export type Mat3Out = number[] | Float64Array | Float32Array;
+
 /**
  * The rotation matrix of `q`, row-major and active, so that `R v = q v q*` for unit `q`. A non-unit
  * `q` is treated as the rotation `q / |q|` (the matrix is always orthogonal).
+ *
+ * With `out`, the 9 entries are written into it (no allocation) and `out` is returned; this is for
+ * per-frame code, and equal to the allocating form entry for entry.
  * @throws RangeError for the zero quaternion.
  */
-export function toMatrix(q: Quat): Mat3 {
+export function toMatrix(q: Quat): Mat3;
+export function toMatrix<T extends Mat3Out>(q: Quat, out: T): T;
+export function toMatrix(q: Quat, out?: Mat3Out): Mat3 | Mat3Out {
   let w = q.w;
   let x = q.x;
   let y = q.y;
   let z = q.z;
   let n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > 1e-290 && n2 < 1e290)) {
-    const m = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
-    if (m === 0 || !Number.isFinite(m)) {
-      throw new RangeError(
-        'toMatrix: the quaternion must be non-zero and finite to describe a rotation; pass e.g. 1 + 0i + 0j + 0k.',
-      );
+  let s: number;
+  const e = n2 - 1;
+  if (e < 1e-9 && e > -1e-9) {
+    // Unit (to rounding): 2 / n² = 2 (1 - e + e² ...) and e² < 1e-18, so skip the division.
+    s = 2 - 2 * e;
+  } else {
+    if (!(n2 > 1e-290 && n2 < 1e290)) {
+      const m = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
+      if (m === 0 || !Number.isFinite(m)) {
+        throw new RangeError(
+          'toMatrix: the quaternion must be non-zero and finite to describe a rotation; pass e.g. 1 + 0i + 0j + 0k.',
+        );
+      }
+      w /= m;
+      x /= m;
+      y /= m;
+      z /= m;
+      n2 = w * w + x * x + y * y + z * z;
     }
-    w /= m;
-    x /= m;
-    y /= m;
-    z /= m;
-    n2 = w * w + x * x + y * y + z * z;
+    s = 2 / n2;
   }
-  const s = 2 / n2;
   const xs = x * s;
   const ys = y * s;
   const zs = z * s;
@@ -40,17 +55,29 @@ export function toMatrix(q: Quat): Mat3 {
   const yy = y * ys;
   const yz = y * zs;
   const zz = z * zs;
-  return [
-    1 - (yy + zz),
-    xy - wz,
-    xz + wy,
-    xy + wz,
-    1 - (xx + zz),
-    yz - wx,
-    xz - wy,
-    yz + wx,
-    1 - (xx + yy),
-  ];
+  if (out === undefined) {
+    return [
+      1 - (yy + zz),
+      xy - wz,
+      xz + wy,
+      xy + wz,
+      1 - (xx + zz),
+      yz - wx,
+      xz - wy,
+      yz + wx,
+      1 - (xx + yy),
+    ];
+  }
+  out[0] = 1 - (yy + zz);
+  out[1] = xy - wz;
+  out[2] = xz + wy;
+  out[3] = xy + wz;
+  out[4] = 1 - (xx + zz);
+  out[5] = yz - wx;
+  out[6] = xz - wy;
+  out[7] = yz + wx;
+  out[8] = 1 - (xx + yy);
+  return out;
 }
 
 /** `m v` for a row-major 3×3 matrix. */

@@ -135,3 +135,52 @@ declare module 'vitest' {
   // eslint-disable-next-line @typescript-eslint/no-explicit-any, @typescript-eslint/no-empty-object-type
   interface Matchers<T = any> extends QuatMatchers<T> {}
 }
+
+/**
+ * Plain assertion functions with the same semantics as the matchers, for the inner loop of property
+ * tests: thousands of cases run much faster without building an `expect` chain per check, and
+ * fast-check still reports the shrunk counterexample with this message.
+ */
+function fail(message: string): never {
+  throw new Error(message);
+}
+
+export function assertRotation(received: QuatLike, expected: QuatLike, tol = 1e-12): void {
+  const r = quatMatchers.toBeRotation(received, expected, tol);
+  if (!r.pass) fail(r.message());
+}
+
+export function assertQuat(received: QuatLike, expected: QuatLike, tol = 1e-12): void {
+  const r = quatMatchers.toBeQuat(received, expected, tol);
+  if (!r.pass) fail(r.message());
+}
+
+export function assertVec3(received: Vec3Like, expected: Vec3Like, tol = 1e-12): void {
+  const r = quatMatchers.toBeVec3(received, expected, tol);
+  if (!r.pass) fail(r.message());
+}
+
+export function assertUnit(received: QuatLike, tol = 4e-16): void {
+  const r = quatMatchers.toBeUnit(received, tol);
+  if (!r.pass) fail(r.message());
+}
+
+/** `actual ≤ bound` (and not NaN). */
+export function assertAtMost(actual: number, bound: number, what = 'value'): void {
+  if (!(actual <= bound)) fail(`expected ${what} ${actual} to be at most ${bound}`);
+}
+
+/** `actual < bound` (and not NaN). */
+export function assertBelow(actual: number, bound: number, what = 'value'): void {
+  if (!(actual < bound)) fail(`expected ${what} ${actual} to be below ${bound}`);
+}
+
+/** `actual ≥ bound` (and not NaN). */
+export function assertAtLeast(actual: number, bound: number, what = 'value'): void {
+  if (!(actual >= bound)) fail(`expected ${what} ${actual} to be at least ${bound}`);
+}
+
+/** `condition` holds. */
+export function assertTrue(condition: boolean, what: string): void {
+  if (!condition) fail(`expected ${what}`);
+}

@@ -33,6 +33,7 @@ import {
   type Quat,
 } from '../../src/math/index';
 import { anyQuat, anyVec3, nonZeroQuat, unitQuat } from '../helpers/arbitraries';
+import { assertAtMost, assertBelow, assertQuat, assertUnit } from '../helpers/quat-matchers';
 
 const RUNS = 2000;
 const n1 = (q: Quat) => Math.max(1, Math.abs(q.w), Math.abs(q.x), Math.abs(q.y), Math.abs(q.z));
@@ -60,7 +61,7 @@ describe('Hamilton product', () => {
         const v2 = vectorPart(q);
         const v = add3(add3(scale3(v2, p.w), scale3(v1, q.w)), cross(v1, v2));
         const expected = quat(p.w * q.w - dot3(v1, v2), v.x, v.y, v.z);
-        expect(multiply(p, q)).toBeQuat(expected, 1e-12 * n1(p) * n1(q));
+        assertQuat(multiply(p, q), expected, 1e-12 * n1(p) * n1(q));
       }),
       { numRuns: RUNS },
     );
@@ -70,7 +71,7 @@ describe('Hamilton product', () => {
     fc.assert(
       fc.property(anyQuat(), anyQuat(), anyQuat(), (p, q, r) => {
         const scaleOf = n1(p) * n1(q) * n1(r);
-        expect(multiply(multiply(p, q), r)).toBeQuat(multiply(p, multiply(q, r)), 1e-13 * scaleOf);
+        assertQuat(multiply(multiply(p, q), r), multiply(p, multiply(q, r)), 1e-13 * scaleOf);
       }),
       { numRuns: RUNS },
     );
@@ -80,8 +81,8 @@ describe('Hamilton product', () => {
     fc.assert(
       fc.property(anyQuat(), anyQuat(), anyQuat(), (p, q, r) => {
         const tol = 1e-13 * n1(p) * (n1(q) + n1(r));
-        expect(multiply(p, add(q, r))).toBeQuat(add(multiply(p, q), multiply(p, r)), tol);
-        expect(multiply(add(q, r), p)).toBeQuat(add(multiply(q, p), multiply(r, p)), tol);
+        assertQuat(multiply(p, add(q, r)), add(multiply(p, q), multiply(p, r)), tol);
+        assertQuat(multiply(add(q, r), p), add(multiply(q, p), multiply(r, p)), tol);
       }),
       { numRuns: RUNS },
     );
@@ -92,7 +93,7 @@ describe('Hamilton product', () => {
       fc.property(anyQuat(), anyQuat(), (p, q) => {
         const lhs = norm(multiply(p, q));
         const rhs = norm(p) * norm(q);
-        expect(Math.abs(lhs - rhs)).toBeLessThanOrEqual(1e-14 * Math.max(1, rhs));
+        assertAtMost(Math.abs(lhs - rhs), 1e-14 * Math.max(1, rhs));
       }),
       { numRuns: RUNS },
     );
@@ -101,7 +102,8 @@ describe('Hamilton product', () => {
   it('is not commutative in general but conjugation reverses it: (pq)* = q* p*', () => {
     fc.assert(
       fc.property(anyQuat(), anyQuat(), (p, q) => {
-        expect(conjugate(multiply(p, q))).toBeQuat(
+        assertQuat(
+          conjugate(multiply(p, q)),
           multiply(conjugate(q), conjugate(p)),
           1e-13 * n1(p) * n1(q),
         );
@@ -118,8 +120,8 @@ describe('norm, normalize and inverse', () => {
   it('gives q q⁻¹ = q⁻¹ q = 1 for every non-zero quaternion', () => {
     fc.assert(
       fc.property(nonZeroQuat(), (q) => {
-        expect(multiply(q, inverse(q))).toBeQuat(identity, 1e-12);
-        expect(multiply(inverse(q), q)).toBeQuat(identity, 1e-12);
+        assertQuat(multiply(q, inverse(q)), identity, 1e-12);
+        assertQuat(multiply(inverse(q), q), identity, 1e-12);
       }),
       { numRuns: RUNS },
     );
@@ -129,8 +131,8 @@ describe('norm, normalize and inverse', () => {
     fc.assert(
       fc.property(nonZeroQuat(), (q) => {
         const u = normalize(q);
-        expect(u).toBeUnit(4.5e-16);
-        expect(u).toBeQuat(scale(q, 1 / norm(q)), 1e-15);
+        assertUnit(u, 4.5e-16);
+        assertQuat(u, scale(q, 1 / norm(q)), 1e-15);
       }),
       { numRuns: RUNS },
     );
@@ -139,9 +141,7 @@ describe('norm, normalize and inverse', () => {
   it('defines the dot product as S(p q*)', () => {
     fc.assert(
       fc.property(anyQuat(), anyQuat(), (p, q) => {
-        expect(Math.abs(dot(p, q) - multiply(p, conjugate(q)).w)).toBeLessThanOrEqual(
-          1e-13 * n1(p) * n1(q),
-        );
+        assertAtMost(Math.abs(dot(p, q) - multiply(p, conjugate(q)).w), 1e-13 * n1(p) * n1(q));
       }),
       { numRuns: RUNS },
     );
@@ -177,7 +177,7 @@ describe('exp, log and pow', () => {
   it('inverts: exp(log q) = q for every non-zero quaternion', () => {
     fc.assert(
       fc.property(nonZeroQuat(), (q) => {
-        expect(exp(log(q))).toBeQuat(q, 1e-13 * n1(q));
+        assertQuat(exp(log(q)), q, 1e-13 * n1(q));
       }),
       { numRuns: RUNS },
     );
@@ -187,7 +187,7 @@ describe('exp, log and pow', () => {
     fc.assert(
       fc.property(nonZeroQuat(), (q) => {
         const l = log(q);
-        expect(length(vectorPart(l))).toBeLessThanOrEqual(Math.PI + 1e-15);
+        assertAtMost(length(vectorPart(l)), Math.PI + 1e-15);
       }),
       { numRuns: RUNS },
     );
@@ -198,7 +198,7 @@ describe('exp, log and pow', () => {
   it('agrees with exp(t log q) and with repeated multiplication', () => {
     fc.assert(
       fc.property(unitQuat(), fc.double({ min: -3, max: 3, noNaN: true }), (q, t) => {
-        expect(pow(q, t)).toBeQuat(exp(scale(log(q), t)), 1e-13);
+        assertQuat(pow(q, t), exp(scale(log(q), t)), 1e-13);
       }),
       { numRuns: RUNS },
     );
@@ -236,11 +236,12 @@ describe('vector helpers', () => {
       fc.property(anyVec3(), anyVec3(), (a, b) => {
         const c = cross(a, b);
         const scaleOf = Math.max(1, length(a) * length(b));
-        expect(Math.abs(dot3(c, a))).toBeLessThanOrEqual(1e-12 * scaleOf * Math.max(1, length(a)));
-        expect(Math.abs(dot3(c, b))).toBeLessThanOrEqual(1e-12 * scaleOf * Math.max(1, length(b)));
-        expect(
+        assertAtMost(Math.abs(dot3(c, a)), 1e-12 * scaleOf * Math.max(1, length(a)));
+        assertAtMost(Math.abs(dot3(c, b)), 1e-12 * scaleOf * Math.max(1, length(b)));
+        assertAtMost(
           Math.abs(length(c) - length(a) * length(b) * Math.sin(angleBetween(a, b))),
-        ).toBeLessThanOrEqual(1e-12 * scaleOf);
+          1e-12 * scaleOf,
+        );
       }),
       { numRuns: RUNS },
     );
@@ -266,8 +267,8 @@ describe('vector helpers', () => {
         anyVec3().filter((v) => length(v) > 1e-6),
         (v) => {
           const p = perpendicular3(v);
-          expect(Math.abs(length(p) - 1)).toBeLessThan(1e-15);
-          expect(Math.abs(dot3(p, v))).toBeLessThan(1e-14 * length(v));
+          assertBelow(Math.abs(length(p) - 1), 1e-15);
+          assertBelow(Math.abs(dot3(p, v)), 1e-14 * length(v));
         },
       ),
       { numRuns: RUNS },

@@ -17,6 +17,7 @@ import {
   type Quat,
 } from '../../src/math/index';
 import { angle, unitQuat } from '../helpers/arbitraries';
+import { assertAtLeast, assertAtMost, assertBelow, assertRotation } from '../helpers/quat-matchers';
 
 const axisOf = (ch: string) =>
   vec3(
@@ -57,7 +58,7 @@ describe.each(EULER_SEQUENCES.map((s) => [s]))('sequence %s', (seq) => {
   it("fromEuler matches the product of elementary rotations in scipy's order", () => {
     fc.assert(
       fc.property(angle, angle, angle, (a, b, c) => {
-        expect(fromEuler([a, b, c], seq)).toBeRotation(compose([a, b, c], seq), 1e-15 * 4);
+        assertRotation(fromEuler([a, b, c], seq), compose([a, b, c], seq), 1e-15 * 4);
       }),
       { numRuns: RUNS_PER_SEQ },
     );
@@ -68,11 +69,11 @@ describe.each(EULER_SEQUENCES.map((s) => [s]))('sequence %s', (seq) => {
     fc.assert(
       fc.property(unitQuat(), (q) => {
         const e = toEuler(q, seq);
-        expect(e[1]).toBeGreaterThanOrEqual(lo);
-        expect(e[1]).toBeLessThanOrEqual(hi);
-        expect(Math.abs(e[0])).toBeLessThanOrEqual(Math.PI);
-        expect(Math.abs(e[2])).toBeLessThanOrEqual(Math.PI);
-        expect(fromEuler(e, seq)).toBeRotation(q, 1e-12);
+        assertAtLeast(e[1], lo);
+        assertAtMost(e[1], hi);
+        assertAtMost(Math.abs(e[0]), Math.PI);
+        assertAtMost(Math.abs(e[2]), Math.PI);
+        assertRotation(fromEuler(e, seq), q, 1e-12);
       }),
       { numRuns: RUNS_PER_SEQ },
     );
@@ -84,8 +85,8 @@ describe.each(EULER_SEQUENCES.map((s) => [s]))('sequence %s', (seq) => {
       fc.property(angle, angle, fc.constantFrom(...lockValues(seq)), offset, (a, c, lock, d) => {
         const q = fromEuler([a, lock + d, c], seq);
         const e = toEuler(q, seq);
-        expect(fromEuler(e, seq)).toBeRotation(q, 1e-12);
-        expect(gimbalLock(q, seq)).toBeLessThanOrEqual(Math.abs(d) + 1e-15 * 8);
+        assertRotation(fromEuler(e, seq), q, 1e-12);
+        assertAtMost(gimbalLock(q, seq), Math.abs(d) + 1e-15 * 8);
       }),
       { numRuns: RUNS_PER_SEQ },
     );
@@ -98,9 +99,9 @@ describe.each(EULER_SEQUENCES.map((s) => [s]))('sequence %s', (seq) => {
     fc.assert(
       fc.property(outer, middle, outer, (a, b, c) => {
         const e = toEuler(fromEuler([a, b, c], seq), seq);
-        expect(Math.abs(e[0] - a)).toBeLessThan(1e-9);
-        expect(Math.abs(e[1] - b)).toBeLessThan(1e-9);
-        expect(Math.abs(e[2] - c)).toBeLessThan(1e-9);
+        assertBelow(Math.abs(e[0] - a), 1e-9);
+        assertBelow(Math.abs(e[1] - b), 1e-9);
+        assertBelow(Math.abs(e[2] - c), 1e-9);
       }),
       { numRuns: RUNS_PER_SEQ },
     );

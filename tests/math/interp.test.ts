@@ -23,6 +23,13 @@ import {
   type Quat,
 } from '../../src/math/index';
 import { fraction, unitQuat } from '../helpers/arbitraries';
+import {
+  assertAtMost,
+  assertBelow,
+  assertQuat,
+  assertRotation,
+  assertUnit,
+} from '../helpers/quat-matchers';
 
 const RUNS = 1000;
 const rotZ = (theta: number) => fromAxisAngle(vec3(0, 0, 1), theta);
@@ -60,8 +67,8 @@ describe('slerp', () => {
   it('is exact at the endpoints: slerp(a, b, 0) = a and slerp(a, b, 1) ≡ b', () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), (a, b) => {
-        expect(slerp(a, b, 0)).toBeQuat(a, 0);
-        expect(slerp(a, b, 1)).toBeRotation(b, 0);
+        assertQuat(slerp(a, b, 0), a, 0);
+        assertRotation(slerp(a, b, 1), b, 0);
       }),
       { numRuns: RUNS },
     );
@@ -70,8 +77,8 @@ describe('slerp', () => {
   it('is symmetric: slerp(a, b, t) ≡ slerp(b, a, 1 - t), so the midpoint is the same from both ends', () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), fraction, (a, b, t) => {
-        expect(slerp(a, b, 0.5)).toBeRotation(slerp(b, a, 0.5), 1e-15 * 4);
-        expect(slerp(a, b, t)).toBeRotation(slerp(b, a, 1 - t), 1e-14);
+        assertRotation(slerp(a, b, 0.5), slerp(b, a, 0.5), 1e-15 * 4);
+        assertRotation(slerp(a, b, t), slerp(b, a, 1 - t), 1e-14);
       }),
       { numRuns: RUNS },
     );
@@ -80,7 +87,7 @@ describe('slerp', () => {
   it('stays on the unit sphere', () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), fraction, (a, b, t) => {
-        expect(slerp(a, b, t)).toBeUnit(4.5e-16);
+        assertUnit(slerp(a, b, t), 4.5e-16);
       }),
       { numRuns: RUNS },
     );
@@ -91,9 +98,9 @@ describe('slerp', () => {
       fc.property(unitQuat(), unitQuat(), fraction, (a, b, t) => {
         const total = angleBetweenRotations(a, b);
         const r = slerp(a, b, t);
-        expect(Math.abs(angleBetweenRotations(a, r) - t * total)).toBeLessThan(1e-13);
-        expect(Math.abs(angleBetweenRotations(r, b) - (1 - t) * total)).toBeLessThan(1e-13);
-        expect(total).toBeLessThanOrEqual(Math.PI);
+        assertBelow(Math.abs(angleBetweenRotations(a, r) - t * total), 1e-13);
+        assertBelow(Math.abs(angleBetweenRotations(r, b) - (1 - t) * total), 1e-13);
+        assertAtMost(total, Math.PI);
       }),
       { numRuns: RUNS },
     );
@@ -103,7 +110,7 @@ describe('slerp', () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), fraction, (a, b, t) => {
         fc.pre(Math.abs(dot(a, b)) < 0.999);
-        expect(slerp(a, b, t)).toBeRotation(textbookSlerp(a, b, t), 1e-12);
+        assertRotation(slerp(a, b, t), textbookSlerp(a, b, t), 1e-12);
       }),
       { numRuns: RUNS },
     );
@@ -112,8 +119,8 @@ describe('slerp', () => {
   it('never returns NaN for b = a or b = -a', () => {
     fc.assert(
       fc.property(unitQuat(), fraction, (a, t) => {
-        expect(slerp(a, a, t)).toBeRotation(a, 1e-15 * 4);
-        expect(slerp(a, negate(a), t)).toBeRotation(a, 1e-15 * 4);
+        assertRotation(slerp(a, a, t), a, 1e-15 * 4);
+        assertRotation(slerp(a, negate(a), t), a, 1e-15 * 4);
       }),
       { numRuns: RUNS },
     );
@@ -125,7 +132,7 @@ describe("the paper's literal forms: Shoemake (Eq 5) and the power form (Eq 6)",
     fc.assert(
       fc.property(unitQuat(), unitQuat(), fraction, (a, b, t) => {
         fc.pre(Math.abs(dot(a, b)) < 0.9999);
-        expect(slerpShoemake(a, b, t)).toBeQuat(slerpPower(a, b, t), 1e-12);
+        assertQuat(slerpShoemake(a, b, t), slerpPower(a, b, t), 1e-12);
       }),
       { numRuns: RUNS },
     );
@@ -135,8 +142,8 @@ describe("the paper's literal forms: Shoemake (Eq 5) and the power form (Eq 6)",
     fc.assert(
       fc.property(unitQuat(), unitQuat(), fraction, (a, b, t) => {
         const c = dot(a, b) >= 0 ? b : negate(b);
-        expect(slerpShoemake(a, c, t)).toBeQuat(slerp(a, c, t), 1e-12);
-        expect(slerpPower(a, c, t)).toBeQuat(slerp(a, c, t), 1e-12);
+        assertQuat(slerpShoemake(a, c, t), slerp(a, c, t), 1e-12);
+        assertQuat(slerpPower(a, c, t), slerp(a, c, t), 1e-12);
       }),
       { numRuns: RUNS },
     );
@@ -164,9 +171,9 @@ describe("the paper's literal forms: Shoemake (Eq 5) and the power form (Eq 6)",
         (a, t, eps) => {
           const b = normalize(multiply(a, rotZ(eps)));
           const expected = normalize(multiply(a, rotZ(t * eps)));
-          expect(slerpShoemake(a, b, t)).toBeRotation(expected, 1e-15 * 4);
-          expect(slerpPower(a, b, t)).toBeRotation(expected, 1e-15 * 4);
-          expect(slerpShoemake(a, a, t)).toBeQuat(a, 1e-15);
+          assertRotation(slerpShoemake(a, b, t), expected, 1e-15 * 4);
+          assertRotation(slerpPower(a, b, t), expected, 1e-15 * 4);
+          assertQuat(slerpShoemake(a, a, t), a, 1e-15);
         },
       ),
       { numRuns: RUNS },
@@ -201,8 +208,8 @@ describe('lerp and nlerp', () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), fraction, (a, b, t) => {
         const r = nlerp(a, b, t);
-        expect(r).toBeUnit(4.5e-16);
-        expect(nlerp(a, b, 0.5)).toBeRotation(slerp(a, b, 0.5), 1e-14);
+        assertUnit(r, 4.5e-16);
+        assertRotation(nlerp(a, b, 0.5), slerp(a, b, 0.5), 1e-14);
         // On the same great circle: between a and the short-arc b.
         const total = angleBetweenRotations(a, b);
         expect(angleBetweenRotations(a, r) + angleBetweenRotations(r, b)).toBeCloseTo(total, 12);

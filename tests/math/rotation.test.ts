@@ -27,6 +27,14 @@ import {
   type Quat,
 } from '../../src/math/index';
 import { anyVec3, nonZeroQuat, unitQuat, unitVec3 } from '../helpers/arbitraries';
+import {
+  assertAtLeast,
+  assertAtMost,
+  assertBelow,
+  assertQuat,
+  assertRotation,
+  assertVec3,
+} from '../helpers/quat-matchers';
 
 const RUNS = 2000;
 const matrixDistance = (a: Mat3, b: Mat3) => Math.max(...a.map((v, i) => Math.abs(v - b[i]!)));
@@ -38,7 +46,7 @@ describe('rotateVector (q v q*)', () => {
         const literal = vectorPart(multiply(multiply(q, pure(v)), conjugate(q)));
         const s =
           Math.max(1, q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z) * Math.max(1, length(v));
-        expect(rotateVector(q, v)).toBeVec3(literal, 1e-13 * s);
+        assertVec3(rotateVector(q, v), literal, 1e-13 * s);
       }),
       { numRuns: RUNS },
     );
@@ -47,7 +55,8 @@ describe('rotateVector (q v q*)', () => {
   it('preserves length for unit quaternions', () => {
     fc.assert(
       fc.property(unitQuat(), anyVec3(), (q, v) => {
-        expect(Math.abs(length(rotateVector(q, v)) - length(v))).toBeLessThanOrEqual(
+        assertAtMost(
+          Math.abs(length(rotateVector(q, v)) - length(v)),
           1e-14 * Math.max(1, length(v)),
         );
       }),
@@ -71,13 +80,15 @@ describe('rotateVector (q v q*)', () => {
   it('composes: rotating by pq is rotating by q then by p, and R(pq) = R(p) R(q)', () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), anyVec3(), (p, q, v) => {
-        expect(rotateVector(multiply(p, q), v)).toBeVec3(
+        assertVec3(
+          rotateVector(multiply(p, q), v),
           rotateVector(p, rotateVector(q, v)),
           1e-13 * Math.max(1, length(v)),
         );
-        expect(
+        assertBelow(
           matrixDistance(toMatrix(multiply(p, q)), multiplyMatrices(toMatrix(p), toMatrix(q))),
-        ).toBeLessThan(1e-14);
+          1e-14,
+        );
       }),
       { numRuns: RUNS },
     );
@@ -89,10 +100,7 @@ describe('rotateVector (q v q*)', () => {
         const src = Float64Array.from(vs.flatMap((v) => [v.x, v.y, v.z]));
         const out = rotateVectors(q, src, new Float64Array(src.length));
         vs.forEach((v, i) => {
-          expect([out[3 * i]!, out[3 * i + 1]!, out[3 * i + 2]!]).toBeVec3(
-            rotateVector(q, v),
-            1e-13,
-          );
+          assertVec3([out[3 * i]!, out[3 * i + 1]!, out[3 * i + 2]!], rotateVector(q, v), 1e-13);
         });
         const copy = src.slice();
         expect(Array.from(rotateVectors(q, copy, copy))).toEqual(Array.from(out));
@@ -113,11 +121,12 @@ describe('polar form (Thm 2.2.1)', () => {
     fc.assert(
       fc.property(nonZeroQuat(), (q) => {
         const { norm, angle, axis } = toPolar(q);
-        expect(angle).toBeGreaterThanOrEqual(0);
-        expect(angle).toBeLessThanOrEqual(Math.PI);
-        expect(Math.abs(length(axis) - 1)).toBeLessThan(1e-15);
+        assertAtLeast(angle, 0);
+        assertAtMost(angle, Math.PI);
+        assertBelow(Math.abs(length(axis) - 1), 1e-15);
         const s = norm * Math.sin(angle);
-        expect(quat(norm * Math.cos(angle), axis.x * s, axis.y * s, axis.z * s)).toBeQuat(
+        assertQuat(
+          quat(norm * Math.cos(angle), axis.x * s, axis.y * s, axis.z * s),
           q,
           1e-14 * Math.max(1, norm),
         );
@@ -156,11 +165,11 @@ describe('axis–angle', () => {
         (u, theta) => {
           const { axis, angle } = toAxisAngle(fromAxisAngle(u, theta));
           if (theta <= Math.PI) {
-            expect(Math.abs(angle - theta)).toBeLessThan(1e-14);
-            expect(axis).toBeVec3(u, 1e-9);
+            assertBelow(Math.abs(angle - theta), 1e-14);
+            assertVec3(axis, u, 1e-9);
           } else {
-            expect(Math.abs(angle - (2 * Math.PI - theta))).toBeLessThan(1e-14);
-            expect(axis).toBeVec3([-u.x, -u.y, -u.z], 1e-9);
+            assertBelow(Math.abs(angle - (2 * Math.PI - theta)), 1e-14);
+            assertVec3(axis, [-u.x, -u.y, -u.z], 1e-9);
           }
         },
       ),
@@ -172,9 +181,9 @@ describe('axis–angle', () => {
     fc.assert(
       fc.property(unitQuat(), (q) => {
         const { axis, angle } = toAxisAngle(q);
-        expect(angle).toBeGreaterThanOrEqual(0);
-        expect(angle).toBeLessThanOrEqual(Math.PI);
-        expect(fromAxisAngle(axis, angle)).toBeRotation(q, 1e-15 * 4);
+        assertAtLeast(angle, 0);
+        assertAtMost(angle, Math.PI);
+        assertRotation(fromAxisAngle(axis, angle), q, 1e-15 * 4);
       }),
       { numRuns: RUNS },
     );
@@ -219,9 +228,10 @@ describe('matrices', () => {
         unitVec3(),
         fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
         (u, theta) => {
-          expect(
+          assertBelow(
             matrixDistance(toMatrix(fromAxisAngle(u, theta)), rodrigues(u, theta)),
-          ).toBeLessThan(1e-15 * 8);
+            1e-15 * 8,
+          );
         },
       ),
       { numRuns: RUNS },
@@ -234,8 +244,8 @@ describe('matrices', () => {
   it('apply to vectors exactly as rotateVector does, with det +1', () => {
     fc.assert(
       fc.property(unitQuat(), anyVec3(), (q, v) => {
-        expect(applyMatrix(toMatrix(q), v)).toBeVec3(rotateVector(q, v), 1e-13);
-        expect(Math.abs(determinant(toMatrix(q)) - 1)).toBeLessThan(1e-14);
+        assertVec3(applyMatrix(toMatrix(q), v), rotateVector(q, v), 1e-13);
+        assertBelow(Math.abs(determinant(toMatrix(q)) - 1), 1e-14);
       }),
       { numRuns: RUNS },
     );
@@ -244,7 +254,7 @@ describe('matrices', () => {
   it('treat a non-unit quaternion as its direction and reject the zero quaternion', () => {
     fc.assert(
       fc.property(nonZeroQuat(), (q) => {
-        expect(matrixDistance(toMatrix(q), toMatrix(normalize(q)))).toBeLessThan(1e-15 * 8);
+        assertBelow(matrixDistance(toMatrix(q), toMatrix(normalize(q))), 1e-15 * 8);
       }),
       { numRuns: RUNS },
     );
@@ -257,7 +267,7 @@ describe('matrices', () => {
   it('round-trip: fromMatrix(toMatrix(q)) ≡ q for every rotation', () => {
     fc.assert(
       fc.property(unitQuat(), (q) => {
-        expect(fromMatrix(toMatrix(q))).toBeRotation(q, 1e-15 * 4);
+        assertRotation(fromMatrix(toMatrix(q)), q, 1e-15 * 4);
       }),
       { numRuns: RUNS },
     );
@@ -267,7 +277,7 @@ describe('matrices', () => {
     fc.assert(
       fc.property(unitVec3(), fc.double({ min: -1e-3, max: 1e-3, noNaN: true }), (u, eps) => {
         const q = fromAxisAngle(u, Math.PI + eps);
-        expect(fromMatrix(toMatrix(q))).toBeRotation(q, 1e-15 * 4);
+        assertRotation(fromMatrix(toMatrix(q)), q, 1e-15 * 4);
       }),
       { numRuns: RUNS },
     );
@@ -288,9 +298,9 @@ describe('matrices', () => {
         fc.constantFrom(Math.PI / 2, (2 * Math.PI) / 3, Math.PI),
         (a, b, c, theta) => {
           const q = fromAxisAngle(vec3(1 + a, 1 + b, 1 + c), theta + a);
-          expect(fromMatrix(toMatrix(q))).toBeRotation(q, 1e-15 * 4);
+          assertRotation(fromMatrix(toMatrix(q)), q, 1e-15 * 4);
           const q2 = fromAxisAngle(vec3(1 + a, 1 + b, c), theta + b);
-          expect(fromMatrix(toMatrix(q2))).toBeRotation(q2, 1e-15 * 4);
+          assertRotation(fromMatrix(toMatrix(q2)), q2, 1e-15 * 4);
         },
       ),
       { numRuns: RUNS },

@@ -4,7 +4,7 @@
  */
 import fc from 'fast-check';
 import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
-import { describe, expect, it } from 'vitest';
+import { describe, it } from 'vitest';
 import {
   dot,
   fromAxisAngle,
@@ -22,6 +22,7 @@ import {
   type Quat,
 } from '../../src/math/index';
 import { angle, anyVec3, fraction, nonZeroQuat, unitQuat, unitVec3 } from '../helpers/arbitraries';
+import { assertBelow, assertQuat, assertRotation, assertVec3 } from '../helpers/quat-matchers';
 
 const RUNS = 1000;
 const toThree = (q: Quat) => new Quaternion(q.x, q.y, q.z, q.w);
@@ -33,7 +34,8 @@ describe('cross-check with three.js Quaternion', () => {
   it('multiply agrees with multiplyQuaternions', () => {
     fc.assert(
       fc.property(nonZeroQuat(), nonZeroQuat(), (p, q) => {
-        expect(multiply(p, q)).toBeQuat(
+        assertQuat(
+          multiply(p, q),
           fromThree(new Quaternion().multiplyQuaternions(toThree(p), toThree(q))),
           1e-12,
         );
@@ -46,7 +48,7 @@ describe('cross-check with three.js Quaternion', () => {
     fc.assert(
       fc.property(unitQuat(), anyVec3(), (q, v) => {
         const t = new Vector3(v.x, v.y, v.z).applyQuaternion(toThree(q));
-        expect(rotateVector(q, v)).toBeVec3([t.x, t.y, t.z], 1e-13);
+        assertVec3(rotateVector(q, v), [t.x, t.y, t.z], 1e-13);
       }),
       { numRuns: RUNS },
     );
@@ -57,7 +59,7 @@ describe('cross-check with three.js Quaternion', () => {
       fc.property(unitQuat(), (q) => {
         const e = new Matrix4().makeRotationFromQuaternion(toThree(q)).elements;
         const rowMajor = [e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]];
-        toMatrix(q).forEach((v, i) => expect(Math.abs(v - rowMajor[i]!)).toBeLessThan(1e-15 * 4));
+        toMatrix(q).forEach((v, i) => assertBelow(Math.abs(v - rowMajor[i]!), 1e-15 * 4));
       }),
       { numRuns: RUNS },
     );
@@ -87,7 +89,7 @@ describe('cross-check with three.js Quaternion', () => {
             1,
           ),
         );
-        expect(fromMatrix(m)).toBeRotation(fromThree(t), 1e-14);
+        assertRotation(fromMatrix(m), fromThree(t), 1e-14);
       }),
       { numRuns: RUNS },
     );
@@ -96,12 +98,13 @@ describe('cross-check with three.js Quaternion', () => {
   it('fromAxisAngle and inverse agree with setFromAxisAngle and invert', () => {
     fc.assert(
       fc.property(unitVec3(), angle, nonZeroQuat(), (u, theta, q) => {
-        expect(fromAxisAngle(u, theta)).toBeQuat(
+        assertQuat(
+          fromAxisAngle(u, theta),
           fromThree(new Quaternion().setFromAxisAngle(new Vector3(u.x, u.y, u.z), theta)),
           1e-15 * 4,
         );
         const unit = normalize(q);
-        expect(inverse(unit)).toBeQuat(fromThree(toThree(unit).invert()), 1e-15 * 4);
+        assertQuat(inverse(unit), fromThree(toThree(unit).invert()), 1e-15 * 4);
       }),
       { numRuns: RUNS },
     );
@@ -113,7 +116,7 @@ describe('cross-check with three.js Quaternion', () => {
         const t = new Quaternion().setFromEuler(
           new Euler(...anglesForThree(order, [a, b, c]), order),
         );
-        expect(fromEuler([a, b, c], order)).toBeRotation(fromThree(t), 1e-15 * 4);
+        assertRotation(fromEuler([a, b, c], order), fromThree(t), 1e-15 * 4);
       }),
       { numRuns: 300 },
     );
@@ -130,7 +133,7 @@ describe('cross-check with three.js Quaternion', () => {
           for (let i = 0; i < 3; i++) {
             // -π and π are the same angle.
             const d = ours[i]! - threeAngleFor(order, e, i);
-            expect(Math.abs(Math.atan2(Math.sin(d), Math.cos(d)))).toBeLessThan(1e-9);
+            assertBelow(Math.abs(Math.atan2(Math.sin(d), Math.cos(d))), 1e-9);
           }
         }),
         { numRuns: 300 },
@@ -142,7 +145,7 @@ describe('cross-check with three.js Quaternion', () => {
     fc.assert(
       fc.property(unitQuat(), unitQuat(), fraction, (a, b, t) => {
         fc.pre(Math.abs(dot(a, b)) < 0.9995);
-        expect(slerp(a, b, t)).toBeRotation(fromThree(toThree(a).slerp(toThree(b), t)), 1e-13);
+        assertRotation(slerp(a, b, t), fromThree(toThree(a).slerp(toThree(b), t)), 1e-13);
       }),
       { numRuns: RUNS },
     );

@@ -39,6 +39,7 @@ import {
   type Mat3,
   type Quat,
 } from '../../src/math/index';
+import { assertBelow } from '../helpers/quat-matchers';
 
 const rotZ = (theta: number) => fromAxisAngle(vec3(0, 0, 1), theta);
 const hasNaN = (...xs: number[]) => xs.some(Number.isNaN);
@@ -67,7 +68,7 @@ describe('trap: gl-matrix getAngle returns NaN', () => {
         (a, d) => {
           const r = angleBetweenRotations(rotZ(a), rotZ(a + d));
           expect(Number.isNaN(r)).toBe(false);
-          expect(Math.abs(r - Math.abs(d))).toBeLessThan(1e-15);
+          assertBelow(Math.abs(r - Math.abs(d)), 1e-15);
         },
       ),
       { numRuns: 1000 },

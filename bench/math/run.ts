@@ -1,0 +1,68 @@
+/**
+ * `npm run bench`: the math module against three.js's Quaternion and gl-matrix's quat.
+ *
+ * Each library runs in its own child process (fresh JIT, no shared inline caches) on the same
+ * seeded inputs (./inputs.ts), with a warm-up, 21 timed samples and the median taken. The whole
+ * set of processes runs ROUNDS times, interleaved, and the best median of each operation is kept,
+ * which filters out noise from other work on the machine. The table gives median ns/op and the
+ * ratio of ours to the fastest peer (≤ 1.0 means ours is at least as fast).
+ */
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+
+const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 3);
+const worker = fileURLToPath(new URL('./worker.ts', import.meta.url));
+const libraries = ['ours', 'three', 'gl-matrix', 'ours-batch', 'inline-batch'] as const;
+type Library = (typeof libraries)[number];
+
+function runChild(library: Library): Record<string, number> {
+  const out = execFileSync(process.execPath, ['--import', 'tsx', worker, library], {
+    encoding: 'utf8',
+    stdio: ['ignore', 'pipe', 'inherit'],
+  });
+  return (JSON.parse(out) as { results: Record<string, number> }).results;
+}
+
+const best: Record<string, Record<string, number>> = {};
+for (let round = 0; round < ROUNDS; round++) {
+  for (const library of libraries) {
+    const results = runChild(library);
+    const slot = (best[library] ??= {});
+    for (const [op, ns] of Object.entries(results)) slot[op] = Math.min(slot[op] ?? Infinity, ns);
+  }
+  process.stderr.write(`round ${round + 1}/${ROUNDS} done\n`);
+}
+
+const fmt = (ns: number | undefined) => (ns === undefined ? '-' : ns.toFixed(2));
+const pad = (s: string, n: number) => s.padStart(n);
+const ops = Object.keys(best.ours!);
+const header = `| operation       | ours ns/op | three ns/op | gl-matrix ns/op | ratio ours / fastest peer |`;
+const lines = [
+  header,
+  '|-----------------|-----------:|------------:|----------------:|--------------------------:|',
+];
+for (const op of ops) {
+  const ours = best.ours![op]!;
+  const three = best.three![op];
+  const gl = best['gl-matrix']![op];
+  const fastest = Math.min(three ?? Infinity, gl ?? Infinity);
+  lines.push(
+    `| ${op.padEnd(15)} | ${pad(fmt(ours), 10)} | ${pad(fmt(three), 11)} | ${pad(fmt(gl), 15)} | ${pad((ours / fastest).toFixed(2), 25)} |`,
+  );
+}
+console.log(
+  `\nQuaternion ops: median ns/op, best of ${ROUNDS} rounds, 1024 seeded inputs, one process per library`,
+);
+console.log(lines.join('\n'));
+
+const batchOurs = best['ours-batch']!.rotateVectors!;
+const batchInline = best['inline-batch']!.rotateVectors!;
+console.log(`\nBatch kernel: ns per vector, 10000 xyz triples in a Float64Array`);
+console.log('| kernel                              | ns/vector | ratio to inlined loop |');
+console.log('|-------------------------------------|----------:|----------------------:|');
+console.log(
+  `| rotateVectors(q, src, out)          | ${pad(fmt(batchOurs), 9)} | ${pad((batchOurs / batchInline).toFixed(2), 21)} |`,
+);
+console.log(
+  `| hand-inlined Float64Array loop      | ${pad(fmt(batchInline), 9)} | ${pad('1.00', 21)} |`,
+);
