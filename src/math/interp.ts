@@ -136,18 +136,6 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
 }
 
 /**
- * Pulls a nearly unit result back onto the unit sphere. Rounding in the blend leaves |q| a few ulp
- * from 1; one Newton step for 1/√n², `f = (3 - n²) / 2`, fixes that without a square root or a
- * division. Inputs far from unit (not rotations) get a full normalisation instead.
- */
-function renormalize(q: Quat): Quat {
-  const n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-  const e = n2 - 1;
-  const f = e < 1e-6 && e > -1e-6 ? 1 - 0.5 * e : n2 > 0 ? 1 / Math.sqrt(n2) : 1;
-  return { w: q.w * f, x: q.x * f, y: q.y * f, z: q.z * f };
-}
-
-/**
  * The path from `a` to `-a` through `i a`: `a cos(tπ) + (i a) sin(tπ)`, where `i a = (-x, w, -z, y)`
  * is a unit quaternion orthogonal to `a`. It equals `(-1)^t a` with the principal power, whose axis
  * convention is `i` (see `log`).
