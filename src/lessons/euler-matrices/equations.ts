@@ -87,10 +87,27 @@ export function example180(): EquationView {
   };
 }
 
-/** §3.1: R_x(θ), R_y(θ), R_z(θ) at the lesson's θ, then the paper's 180° example. */
+/**
+ * §3.1 R_x(θ) and R_y(θ) in one panel, as the paper prints them on one line; both are right as
+ * printed. The check is the worse of the two.
+ */
+export function rxyPanel(theta: number): EquationView {
+  const x = axisMatrix('x', theta);
+  const y = axisMatrix('y', theta);
+  return {
+    id: 's31-rxy',
+    label: '§3.1 R_x(θ), R_y(θ)',
+    title: 'Rotations about the x- and y-axes',
+    symbolic: T`\begin{aligned} ${x.symbolic.replace('=', '&=')} \\ ${y.symbolic.replace('=', '&=')} \end{aligned}`,
+    substituted: T`\begin{aligned} ${x.substituted.replace('=', '&=')} \\ ${y.substituted.replace('=', '&=')} \end{aligned}`,
+    check: worst(x.check, y.check),
+  };
+}
+
+/** §3.1: R_x(θ) and R_y(θ), then R_z(θ) (E7), at the lesson's θ. */
 export function axisPanels(s: EulerState): EquationView[] {
   const t = s.theta * DEG;
-  return [axisMatrix('x', t), axisMatrix('y', t), axisMatrix('z', t), example180()];
+  return [rxyPanel(t), axisMatrix('z', t)];
 }
 
 /** The unit axis β of the axis–angle section (the typed axis, normalised). */

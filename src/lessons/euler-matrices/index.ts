@@ -13,12 +13,15 @@ import {
   type Slider,
 } from '../../ui/controls';
 import { mountEquationPanels, type EquationPanels } from '../../ui/equation-panel';
+import { renderTex } from '../../ui/katex';
+import { checkLine } from '../../ui/panel-model';
 import type { LessonContext, MountedLesson } from '../types';
 import { createAxisField } from './axis-field';
 import {
   axisAnglePanels,
   axisPanels,
   comparisonPanels,
+  example180,
   keyPanels,
   properEulerPanels,
   signedAxisAngle,
@@ -114,7 +117,24 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     s31.append(rzHost);
     rzGroup = mountEquationPanels(rzHost, axisPanels, state, { url });
     groups.push(rzGroup);
+    // The paper's 180° example has no live numbers: a static display with its check, computed here.
+    const example = example180();
+    const exampleBox = document.createElement('figure');
+    exampleBox.className = 'static-eq';
+    exampleBox.setAttribute('aria-label', 'The paper’s 180° example');
+    const exampleMath = document.createElement('div');
+    exampleMath.innerHTML = renderTex(example.substituted);
+    const exampleCheck = document.createElement('figcaption');
+    const line = checkLine(example.check);
+    exampleCheck.className = 'static-eq-check';
+    exampleCheck.dataset.status = line.status;
+    exampleCheck.textContent = `${line.text}: the same matrix.`;
+    exampleBox.append(exampleMath, exampleCheck);
     s31.append(
+      para(
+        'So a rotation about the z-axis by 180° is the product of the three matrices, and it is the same matrix as turning 180° about x and then 180° about y:',
+      ),
+      exampleBox,
       para(
         'The paper prints $R_z$ as the passive matrix (it turns the frame, not the vector), while its $R_x$ and $R_y$ are active. Its own example is a turn of 180° about z, where $\\sin 180^\\circ = 0$, so both forms agree and the example cannot show the difference. ',
         e7Link,

@@ -1,0 +1,218 @@
+/**
+ * Browser checks specific to the §3 (euler-matrices) and §4.1 (gimbal) lessons: the drawn airplane
+ * is the math module's rotation, −q does not move it, gimbal lock makes α and γ do the same thing,
+ * and every errata deep link into these lessons opens on its case with the panel showing it.
+ */
+import type { Page } from '@playwright/test';
+import { deepLink, ERRATA } from '../../src/equations';
+import { fromEuler, toMatrix } from '../../src/math';
+import type { EulerSequence } from '../../src/math';
+import { expect, openLesson, seriousA11yViolations, test } from './fixtures';
+
+const DEG = Math.PI / 180;
+
+async function drawnMatrix(page: Page): Promise<number[]> {
+  const text = await page.locator('.lesson-figure .stage').getAttribute('data-model-matrix');
+  expect(text, 'the figure reports the drawn model matrix').toBeTruthy();
+  return text!.split(',').map(Number);
+}
+
+function expectMatrix(actual: readonly number[], expected: readonly number[], tol = 1e-6): void {
+  expect(actual).toHaveLength(9);
+  const worst = Math.max(...actual.map((v, i) => Math.abs(v - expected[i]!)));
+  expect(worst, `|drawn − expected| = ${worst}`).toBeLessThan(tol);
+}
+
+const reference = (angles: readonly number[], seq: EulerSequence) =>
+  toMatrix(
+    fromEuler(
+      angles.map((a) => a * DEG),
+      seq,
+    ),
+  );
+
+test.describe('lesson euler-matrices', () => {
+  test('draws the airplane with the math module’s matrix for each sequence', async ({ page }) => {
+    await openLesson(page, 'euler-matrices', { query: 'phi=30&theta2=50&psi=70' });
+    expectMatrix(await drawnMatrix(page), reference([30, 50, 70], 'ZXZ'));
+    await page.getByLabel('Euler sequence (intrinsic)').selectOption('XYZ');
+    await expect(page.locator('.lesson-controls label', { hasText: 'α about x' })).toBeVisible();
+    expectMatrix(await drawnMatrix(page), reference([30, 50, 70], 'XYZ'));
+    const first = page.locator('.lesson-controls input[type="range"]').first();
+    await first.focus();
+    for (let i = 0; i < 5; i += 1) await page.keyboard.press('ArrowRight');
+    await expect(first).toHaveValue('35');
+    expectMatrix(await drawnMatrix(page), reference([35, 50, 70], 'XYZ'));
+  });
+
+  test('applying −q leaves the airplane exactly where it was (E12)', async ({ page }) => {
+    await openLesson(page, 'euler-matrices', { query: 'phi=30&theta2=50&psi=70' });
+    const before = await drawnMatrix(page);
+    const toggle = page.getByRole('button', { name: 'Apply −q' });
+    await toggle.click();
+    await expect(toggle).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.locator('.lesson-status')).toContainText('has not moved');
+    expectMatrix(await drawnMatrix(page), before, 1e-12);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('neg=1');
+    const neg = page.locator('[data-eq="s33-neg"]');
+    await expect(neg.locator('.eqp-check')).toContainText('✓ holds');
+    await neg.getByRole('button', { name: 'Show as printed' }).click();
+    await expect(neg.locator('.eqp-check')).toContainText('✗ fails');
+  });
+
+  test('opens R_z as printed at 30° from the E7 link and shows it failing there but not at 180°', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'theta=30&eq=s31-rz&printed=1' });
+    const rz = page.locator('[data-eq="s31-rz"]');
+    await expect(rz).toHaveClass(/is-printed/);
+    await expect(rz.locator('.eqp-check')).toContainText('✗ fails');
+    await page.getByRole('button', { name: 'θ = 180° (the paper’s example)' }).click();
+    await expect(rz.locator('.eqp-check')).toContainText('✓ holds');
+  });
+
+  test('the “See E7 at θ = 30°” link keeps the airplane’s angles and opens R_z as printed', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'theta=180&phi=10&theta2=20&psi=30' });
+    await page.getByRole('link', { name: 'See E7 at θ = 30°' }).click();
+    const rz = page.locator('[data-eq="s31-rz"]');
+    await expect(rz).toHaveClass(/is-printed/);
+    await expect(rz.locator('.eqp-check')).toContainText('✗ fails');
+    expectMatrix(await drawnMatrix(page), reference([10, 20, 30], 'ZXZ'));
+  });
+
+  test('a zero axis shows a message at the field and keeps the last valid axis', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'alpha=90&axis=1,0,0' });
+    const field = page.getByLabel('Axis β');
+    await field.fill('0, 0, 0');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('.control-axis .control-error')).toContainText('no direction');
+    const panel = page.locator('[data-eq="s31-axis-angle"]');
+    await expect(panel.locator('.eqp-check')).toContainText('✓ holds');
+    await expect(panel).not.toContainText('NaN');
+    await field.fill('0, 1, 0');
+    await expect(field).not.toHaveAttribute('aria-invalid', 'true');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('axis=0,1,0');
+  });
+
+  test('“Use the airplane’s rotation” fills in the axis–angle of the model', async ({ page }) => {
+    await openLesson(page, 'euler-matrices', { query: 'seq=XYZ&phi=0&theta2=0&psi=90' });
+    await page.getByRole('button', { name: 'Use the airplane’s rotation' }).click();
+    await expect(page.getByLabel('Axis β')).toHaveValue('0, 0, 1');
+    await expect(page.getByLabel('Angle α')).toHaveValue('90');
+  });
+});
+
+test.describe('lesson gimbal', () => {
+  test('draws the airplane in the gimbal as R_x(α) R_y(β) R_z(γ), scipy “XYZ”', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'alpha=20&beta=30&gamma=40' });
+    expectMatrix(await drawnMatrix(page), reference([20, 30, 40], 'XYZ'));
+  });
+
+  test('at β = 90° turning α or γ by the same amount does the same thing', async ({ page }) => {
+    await openLesson(page, 'gimbal', { query: 'alpha=20&beta=90&gamma=30' });
+    const start = await drawnMatrix(page);
+    const [alpha, , gamma] = await page.locator('.lesson-controls input[type="range"]').all();
+    await alpha!.focus();
+    for (let i = 0; i < 10; i += 1) await page.keyboard.press('ArrowRight');
+    await expect(alpha!).toHaveValue('30');
+    const afterAlpha = await drawnMatrix(page);
+    await gamma!.focus();
+    for (let i = 0; i < 10; i += 1) await page.keyboard.press('ArrowLeft');
+    await expect(gamma!).toHaveValue('20');
+    // +10° on α then −10° on γ: the airplane is back where it started, because only α + γ counts.
+    expectMatrix(await drawnMatrix(page), start, 1e-6);
+    // …while the +10° on α alone did move it.
+    expect(Math.max(...afterAlpha.map((v, i) => Math.abs(v - start[i]!)))).toBeGreaterThan(0.05);
+  });
+
+  test('the lock button sets β = 90° and the meter reads locked; unlocking restores β', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'alpha=20&beta=30&gamma=40' });
+    const meter = page.locator('#gimbal-lock-meter');
+    expect(await meter.evaluate((m) => (m as HTMLMeterElement).value)).toBeCloseTo(60, 9);
+    const lock = page.getByRole('button', { name: 'Lock: β = 90°' });
+    await lock.click();
+    await expect(lock).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.locator('.lock-meter')).toHaveAttribute('data-state', 'locked');
+    await expect(page.locator('.lock-meter-text')).toContainText('Locked');
+    expect(await meter.evaluate((m) => (m as HTMLMeterElement).value)).toBeLessThan(1e-6);
+    await expect(page.locator('[data-eq="s41-lock"] .eqp-notes')).toContainText(
+      'only α + γ changes',
+    );
+    await lock.click();
+    await expect(page.locator('.lesson-controls input[type="range"]').nth(1)).toHaveValue('30');
+  });
+
+  test('the lost-axis demo turns the airplane and swings the rings, and pauses', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'alpha=20&beta=85&gamma=30' });
+    const demo = page.getByRole('button', { name: 'Turn about the lost axis' });
+    await demo.click();
+    await expect(demo).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.locator('.lock-meter-text')).toContainText('swung');
+    const alpha = page.locator('.lesson-controls input[type="range"]').first();
+    await expect.poll(() => alpha.inputValue(), { timeout: 5000 }).not.toBe('20');
+    await demo.click();
+    await expect(demo).toHaveAttribute('aria-pressed', 'false');
+    const paused = await alpha.inputValue();
+    await page.waitForTimeout(400);
+    await expect(alpha).toHaveValue(paused);
+  });
+
+  test('does not start the demo by itself under reduced motion', async ({ browser }) => {
+    const context = await browser.newContext({ reducedMotion: 'reduce' });
+    const page = await context.newPage();
+    await openLesson(page, 'gimbal');
+    await expect(page.getByRole('button', { name: 'Turn about the lost axis' })).toHaveAttribute(
+      'aria-pressed',
+      'false',
+    );
+    await page.waitForTimeout(500);
+    const frames = await page.locator('.lesson-figure .stage').getAttribute('data-frames');
+    await page.waitForTimeout(500);
+    await expect(page.locator('.lesson-figure .stage')).toHaveAttribute('data-frames', frames!);
+    await context.close();
+  });
+});
+
+test.describe('errata deep links into §3 and §4.1', () => {
+  const entries = ERRATA.filter(
+    (e) => e.link.lesson === 'euler-matrices' || e.link.lesson === 'gimbal',
+  );
+  for (const entry of entries) {
+    test(`${entry.id} opens ${entry.link.lesson} on its case with no ignored settings`, async ({
+      page,
+    }) => {
+      const hash = deepLink(entry.link);
+      await page.goto(`./${hash}`);
+      await expect(page.locator(`article[data-lesson="${entry.link.lesson}"]`)).toHaveAttribute(
+        'data-ready',
+        'true',
+      );
+      await expect(page.locator('.notice-url')).toHaveCount(0);
+      const panel = page.locator(`.lesson-text [data-eq="${entry.link.equation}"]`);
+      await expect(panel).toBeVisible();
+      await expect(panel).toBeInViewport();
+      await expect(panel.locator('.eqp-check')).toContainText(
+        entry.link.printed ? '✗ fails' : '✓ holds',
+      );
+    });
+  }
+});
+
+test('the §3 and §4.1 lessons have no serious accessibility violations in their locked or printed states', async ({
+  page,
+}) => {
+  await openLesson(page, 'gimbal', { query: 'beta=90&eq=s41-lock&printed=1' });
+  expect(await seriousA11yViolations(page)).toEqual([]);
+  await openLesson(page, 'euler-matrices', { query: 'theta=30&neg=1&eq=s31-rz&printed=1' });
+  expect(await seriousA11yViolations(page)).toEqual([]);
+});
