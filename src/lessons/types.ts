@@ -40,7 +40,8 @@ export interface LessonModule {
 /** One entry of the ordered registry that drives navigation and the browser tests. */
 export interface LessonEntry {
   /** Route id, fixed: `#/<id>`. */
-  readonly id: 'algebra' | 'cross-product' | 'rotation-proof' | 'euler-matrices' | 'gimbal' | 'slerp';
+  readonly id:
+    'algebra' | 'cross-product' | 'rotation-proof' | 'euler-matrices' | 'gimbal' | 'slerp';
   readonly title: string;
   /** The paper's section, e.g. `§4.2.1`. */
   readonly section: string;
