@@ -105,9 +105,14 @@ class MathArea {
   readonly element: HTMLElement;
   private prepared: PreparedTex | null = null;
   private tex = '';
-  private htmlSlots: (Element | null)[] = [];
-  private mathmlSlots: (Element | null)[] | null = null;
+  /** The text node of each live number in KaTeX's HTML (what is drawn). */
+  private htmlSlots: (Text | null)[] = [];
+  /** The text node of each live number in KaTeX's MathML (what screen readers read). */
+  private mathmlSlots: Text[] | null = null;
   private annotation: Element | null = null;
+  /** MathML numbers still to write, by slot; flushed when the browser is idle. */
+  private pendingMath = new Map<number, string>();
+  private cancelMath: (() => void) | null = null;
   renders = 0;
 
   constructor(className: string) {
@@ -125,9 +130,9 @@ class MathArea {
     if (prev && prev.shape === next.shape && this.patch(prev, next)) {
       this.prepared = next;
       this.tex = tex;
-      if (this.annotation) this.annotation.textContent = tex;
       return;
     }
+    this.dropPendingMath();
     this.element.innerHTML = renderTex(next.marked);
     this.renders += 1;
     this.prepared = next;
@@ -135,39 +140,75 @@ class MathArea {
     this.index(next);
   }
 
-  /** Finds the DOM nodes of each live number after a full render. */
+  /** Writes the MathML numbers now (tests and the a11y tree read them). */
+  flush(): void {
+    this.cancelMath?.();
+    this.cancelMath = null;
+    const math = this.mathmlSlots;
+    if (math) for (const [i, value] of this.pendingMath) (math[i] as Text).data = value;
+    this.pendingMath.clear();
+    if (this.annotation) this.annotation.textContent = this.tex;
+  }
+
+  dispose(): void {
+    this.dropPendingMath();
+  }
+
+  private dropPendingMath(): void {
+    this.cancelMath?.();
+    this.cancelMath = null;
+    this.pendingMath.clear();
+  }
+
+  /** Finds the text node of each live number after a full render. */
   private index(p: PreparedTex): void {
     const root = this.element;
     this.htmlSlots = p.values.map(() => null);
     for (const node of Array.from(root.querySelectorAll(`[${SLOT_ATTRIBUTE}]`))) {
       const i = Number(node.getAttribute(SLOT_ATTRIBUTE));
-      // A slot is patchable when KaTeX drew the number as a single text run.
-      const inner = node.childElementCount === 1 ? node.firstElementChild : null;
-      if (inner && inner.childElementCount === 0 && inner.textContent === p.values[i])
-        this.htmlSlots[i] = inner;
+      // A slot is patchable when KaTeX drew the number as one text run (KaTeX may put the spacing
+      // to the next atom inside the same wrapper, as an empty sibling).
+      const runs = Array.from(node.children).filter((c) => c.textContent !== '');
+      const inner = runs.length === 1 ? runs[0] : undefined;
+      const text = inner && inner.childNodes.length === 1 ? inner.firstChild : null;
+      if (text instanceof Text && text.data === p.values[i]) this.htmlSlots[i] = text;
     }
     // In MathML every decimal number is one of ours (symbolic digits have no point), in TeX order.
     const mns = Array.from(root.querySelectorAll('.katex-mathml mn')).filter((n) =>
       n.textContent?.includes('.'),
     );
+    const texts = mns.map((n) =>
+      n.childNodes.length === 1 && n.firstChild instanceof Text ? n.firstChild : null,
+    );
     this.mathmlSlots =
-      mns.length === p.values.length && mns.every((n, i) => n.textContent === p.values[i])
-        ? mns
+      texts.length === p.values.length &&
+      texts.every((t, i) => t !== null && t.data === p.values[i])
+        ? (texts as Text[])
         : null;
     this.annotation = root.querySelector('.katex-mathml annotation');
     // Copying from the MathML annotation should give the clean TeX, not the slot markers.
     if (this.annotation) this.annotation.textContent = this.tex;
   }
 
+  /**
+   * Rewrites the changed numbers in place. The drawn HTML changes now; the MathML follows when
+   * the browser is idle, so a slider drag pays for one tree, and screen readers (which read
+   * after the drag) still get the current numbers.
+   */
   private patch(prev: PreparedTex, next: PreparedTex): boolean {
     const changed = changedSlots(prev, next);
-    const math = this.mathmlSlots;
-    if (!math) return false;
-    for (const i of changed) if (!this.htmlSlots[i] || !math[i]) return false;
+    if (!this.mathmlSlots) return false;
+    for (const i of changed) if (!this.htmlSlots[i]) return false;
     for (const i of changed) {
       const value = next.values[i] as string;
-      (this.htmlSlots[i] as Element).textContent = value;
-      (math[i] as Element).textContent = value;
+      (this.htmlSlots[i] as Text).data = value;
+      this.pendingMath.set(i, value);
+    }
+    if (!this.cancelMath) {
+      this.cancelMath = whenIdle(() => {
+        this.cancelMath = null;
+        this.flush();
+      });
     }
     return true;
   }
@@ -252,9 +293,11 @@ export function createEquationPanel(
 
   const paint = (): void => {
     const f = form();
-    root.classList.toggle('is-printed', printed);
-    root.dataset.mode = mode;
-    printedBadge.hidden = !printed;
+    // Attribute writes are not free even when the value is the same: write only changes.
+    if (root.classList.contains('is-printed') !== printed)
+      root.classList.toggle('is-printed', printed);
+    if (root.dataset.mode !== mode) root.dataset.mode = mode;
+    if (printedBadge.hidden === printed) printedBadge.hidden = !printed;
     if (visible) {
       cancelIdle?.();
       cancelIdle = null;
@@ -387,7 +430,7 @@ export function createEquationPanel(
       if (!view.erratum) printed = false;
       if (label.textContent !== view.label) label.textContent = view.label;
       if (title.textContent !== view.title) title.textContent = view.title;
-      root.dataset.eq = view.id;
+      if (root.dataset.eq !== view.id) root.dataset.eq = view.id;
       paint();
     },
     setMode(next) {
@@ -416,6 +459,7 @@ export function createEquationPanel(
     dispose() {
       observer?.disconnect();
       cancelIdle?.();
+      math.dispose();
       if (copyTimer !== null) clearTimeout(copyTimer);
       root.remove();
     },

@@ -1,0 +1,153 @@
+/**
+ * Equation-panel benchmark: how much main-thread time updating a lesson's visible panels costs
+ * after one control change (target: p95 ≤ 2 ms). Builds bench/equations/ with Vite, serves it,
+ * and drives each scenario in the system Chromium.
+ *
+ * Usage: node bench/equations/run.mjs [--iterations 600] [--shots <dir>]
+ *   --shots <dir>  also writes gallery screenshots (symbolic, substituted, as printed) to <dir>.
+ *   BENCH_QUERY=&nolayout=1 leaves out the forced style and layout (to split JS from layout cost).
+ */
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import { extname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { build } from 'vite';
+import { chromium } from '@playwright/test';
+import { CHROMIUM_ARGS, findChromium, INSTALL_HINT } from '../../tests/e2e/chromium.mjs';
+
+const here = fileURLToPath(new URL('.', import.meta.url));
+const outDir = resolve(here, '../../node_modules/.cache/bench-equations');
+const arg = (name, fallback) => {
+  const i = process.argv.indexOf(`--${name}`);
+  return i >= 0 ? process.argv[i + 1] : fallback;
+};
+const iterations = Number(arg('iterations', '600'));
+const shots = arg('shots', '');
+
+await build({
+  root: here,
+  base: './',
+  logLevel: 'warn',
+  build: { outDir, emptyOutDir: true, target: 'es2022' },
+});
+
+const TYPES = {
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
+};
+const server = createServer(async (req, res) => {
+  const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+  const file = join(outDir, path === '/' ? 'index.html' : path);
+  try {
+    const body = await readFile(file);
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+    res.end(body);
+  } catch {
+    res.writeHead(404).end();
+  }
+});
+await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+const origin = `http://127.0.0.1:${server.address().port}`;
+
+const executablePath = findChromium();
+if (!executablePath) throw new Error(INSTALL_HINT);
+const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
+const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
+
+const quantile = (values, p) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))];
+};
+
+/**
+ * Each control change runs as its own task (like an input event): the panel update plus the style
+ * and layout it causes. The trace gives each task's wall time and its main-thread CPU time
+ * (`tdur`), which other processes on a busy machine do not inflate.
+ */
+async function measure(scenario) {
+  await page.goto(`${origin}/?scenario=${scenario}${process.env.BENCH_QUERY ?? ''}`);
+  await page.waitForFunction(() => window.bench?.ready);
+  await page.evaluate(() => document.fonts.ready);
+  await page.evaluate(() => window.bench.runTasks(100)); // warm-up (JIT, fonts, caches)
+  const rendersBefore = await page.evaluate(() => window.bench.renders());
+  await browser.startTracing(page, {
+    categories: [
+      'devtools.timeline',
+      'blink.user_timing',
+      'toplevel',
+      'disabled-by-default-devtools.timeline',
+    ],
+  });
+  await page.evaluate((n) => window.bench.runTasks(n), iterations);
+  const { traceEvents } = JSON.parse((await browser.stopTracing()).toString());
+  const renders = (await page.evaluate(() => window.bench.renders())) - rendersBefore;
+  // The page's main thread is the one that recorded the update marks.
+  const thread = traceEvents.find((e) => e.name === 'eqp-update');
+  if (!thread) throw new Error('no eqp-update marks in the trace: did the bench page load?');
+  const mine = traceEvents.filter((e) => e.pid === thread.pid && e.tid === thread.tid);
+  const tasks = mine.filter((e) => e.ph === 'X' && e.name === 'RunTask');
+  const marks = mine.filter((e) => e.name === 'eqp-update');
+  const picked = marks
+    .map((m) => tasks.find((t) => t.ts <= m.ts && m.ts <= t.ts + t.dur))
+    .filter(Boolean);
+  if (picked.length === 0)
+    throw new Error(`no tasks matched: ${marks.length} marks, ${tasks.length} tasks`);
+  const wall = picked.map((t) => t.dur / 1000);
+  const cpu = picked.map((t) => (t.tdur ?? t.dur) / 1000);
+  return {
+    scenario,
+    panels: await page.locator('.eqp').count(),
+    updates: picked.length,
+    renders,
+    cpu50: quantile(cpu, 0.5),
+    cpu95: quantile(cpu, 0.95),
+    wall50: quantile(wall, 0.5),
+    wall95: quantile(wall, 0.95),
+  };
+}
+
+const rows = [];
+for (const scenario of ['cross-product', 'euler-matrices', 'matrices', 'slerp'])
+  rows.push(await measure(scenario));
+
+const load = (await import('node:os')).loadavg()[0];
+console.log(
+  `Equation panels: main-thread cost of one control change, ${iterations} changes per scenario (Chromium ${browser.version()}, load average ${load.toFixed(1)})`,
+);
+console.log(
+  'scenario         panels  full renders   CPU p50   CPU p95   wall p50   wall p95   CPU p95 ≤ 2 ms',
+);
+for (const r of rows) {
+  const f = (x) => x.toFixed(3).padStart(8);
+  console.log(
+    `${r.scenario.padEnd(15)}  ${String(r.panels).padStart(6)}  ${`${r.renders}/${r.updates * r.panels}`.padStart(12)}  ${f(r.cpu50)}  ${f(r.cpu95)}  ${f(r.wall50)}   ${f(r.wall95)}   ${r.cpu95 <= 2 ? 'ok' : 'OVER'}`,
+  );
+}
+console.log(
+  '(ms; wall time includes waiting for a busy CPU, CPU time is the main thread’s own work)',
+);
+
+if (shots) {
+  const dir = resolve(shots);
+  await page.setViewportSize({ width: 900, height: 1000 });
+  await page.goto(`${origin}/?gallery=1`);
+  await page.waitForFunction(() => window.bench?.ready);
+  await page.evaluate(() => document.fonts.ready);
+  const panels = page.locator('.eqp');
+  const names = [
+    'panel-symbolic',
+    'panel-substituted',
+    'panel-as-printed',
+    'panel-matrix-as-printed',
+  ];
+  for (let i = 0; i < names.length; i++)
+    await panels.nth(i).screenshot({ path: join(dir, `${names[i]}.png`) });
+  console.log(`screenshots written to ${dir}`);
+}
+
+await browser.close();
+server.close();
