@@ -80,28 +80,34 @@ export function fromEuler(
   const a0 = angles[0] ?? 0;
   const a1 = angles[1] ?? 0;
   const a2 = angles[2] ?? 0;
-  if (seq === 'XYZ') {
-    // The common case, spelled out: q_x(a) q_y(b) q_z(c).
-    const h0 = a0 / 2;
-    const h1 = a1 / 2;
-    const h2 = a2 / 2;
-    const c1 = Math.cos(h0);
-    const s1 = Math.sin(h0);
-    const c2 = Math.cos(h1);
-    const s2 = Math.sin(h1);
-    const c3 = Math.cos(h2);
-    const s3 = Math.sin(h2);
-    const c1c2 = c1 * c2;
-    const s1s2 = s1 * s2;
-    const s1c2 = s1 * c2;
-    const c1s2 = c1 * s2;
-    return {
-      w: c1c2 * c3 - s1s2 * s3,
-      x: s1c2 * c3 + c1s2 * s3,
-      y: c1s2 * c3 - s1c2 * s3,
-      z: c1c2 * s3 + s1s2 * c3,
-    };
-  }
+  // Small dispatcher so that the common case inlines.
+  return seq === 'XYZ' ? fromEulerXYZ(a0, a1, a2) : fromEulerGeneric(a0, a1, a2, seq);
+}
+
+/** Intrinsic XYZ spelled out: `q_x(a) q_y(b) q_z(c)` (three.js's default order). */
+function fromEulerXYZ(a0: number, a1: number, a2: number): Quat {
+  const h0 = a0 / 2;
+  const h1 = a1 / 2;
+  const h2 = a2 / 2;
+  const c1 = Math.cos(h0);
+  const s1 = Math.sin(h0);
+  const c2 = Math.cos(h1);
+  const s2 = Math.sin(h1);
+  const c3 = Math.cos(h2);
+  const s3 = Math.sin(h2);
+  const c1c2 = c1 * c2;
+  const s1s2 = s1 * s2;
+  const s1c2 = s1 * c2;
+  const c1s2 = c1 * s2;
+  return {
+    w: c1c2 * c3 - s1s2 * s3,
+    x: s1c2 * c3 + c1s2 * s3,
+    y: c1s2 * c3 - s1c2 * s3,
+    z: c1c2 * s3 + s1s2 * c3,
+  };
+}
+
+function fromEulerGeneric(a0: number, a1: number, a2: number, seq: EulerSequence): Quat {
   const p = parseSequence(seq);
   // Extrinsic abc with angles (α, β, γ) is intrinsic cba with angles (γ, β, α).
   const [i, j, k] = p.axes;

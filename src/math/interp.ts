@@ -99,40 +99,91 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
   }
   if (t === 0) return a;
   if (t === 1) return { w: bw, x: bx, y: by, z: bz };
-  let omega: number;
-  let sinOmega: number;
-  if (d < 0.7) {
-    // Ω > 0.79 rad: acos and √(1 - d²) are well conditioned here (error ≤ 2e-16 / sin Ω).
-    omega = Math.acos(d);
-    sinOmega = Math.sqrt(1 - d * d);
-  } else {
-    // Small arcs: acos(d) would lose half the digits, so use Ω = 2 atan2(|a - b|, |a + b|).
-    omega = arc(aw, ax, ay, az, bw, bx, by, bz);
-    sinOmega = arcSin;
-    // NaN means squares overflowed or underflowed (inputs far from unit): slerp is about directions.
-    if (omega !== omega) return slerp(normalize(a), normalize(b), t);
-  }
-  let ka: number;
-  let kb: number;
-  if (sinOmega === 0) {
-    ka = 1 - t;
-    kb = t;
-  } else {
-    const inv = 1 / sinOmega;
-    ka = Math.sin((1 - t) * omega) * inv;
-    kb = Math.sin(t * omega) * inv;
-  }
+  // Small arcs go to a separate function, which keeps this common path small enough to inline.
+  if (!(d < 0.7)) return slerpSmallArc(a, b, aw, ax, ay, az, bw, bx, by, bz, t);
+  // Ω > 0.79 rad: acos and √(1 - d²) are well conditioned here (error ≤ 2e-16 / sin Ω).
+  const omega = Math.acos(d);
+  const inv = 1 / Math.sqrt(1 - d * d);
+  const r = blendUnit(
+    aw,
+    ax,
+    ay,
+    az,
+    bw,
+    bx,
+    by,
+    bz,
+    Math.sin((1 - t) * omega) * inv,
+    Math.sin(t * omega) * inv,
+  );
+  // null: the inputs were not unit quaternions; slerp is about directions, so normalise them.
+  return r ?? slerp(normalize(a), normalize(b), t);
+}
+
+/** slerp for `a · b ≥ 0.7` (after the flip), where acos(a · b) would lose half the digits. */
+function slerpSmallArc(
+  a: Quat,
+  b: Quat,
+  aw: number,
+  ax: number,
+  ay: number,
+  az: number,
+  bw: number,
+  bx: number,
+  by: number,
+  bz: number,
+  t: number,
+): Quat {
+  // Ω = 2 atan2(|a - b|, |a + b|) keeps full relative precision for tiny arcs.
+  const omega = arc(aw, ax, ay, az, bw, bx, by, bz);
+  // NaN means squares overflowed or underflowed (inputs far from unit): slerp is about directions.
+  if (omega !== omega) return slerp(normalize(a), normalize(b), t);
+  const s = arcSin;
+  const r =
+    s === 0
+      ? blendUnit(aw, ax, ay, az, bw, bx, by, bz, 1 - t, t)
+      : blendUnit(
+          aw,
+          ax,
+          ay,
+          az,
+          bw,
+          bx,
+          by,
+          bz,
+          Math.sin((1 - t) * omega) / s,
+          Math.sin(t * omega) / s,
+        );
+  return r ?? slerp(normalize(a), normalize(b), t);
+}
+
+/**
+ * `ka a + kb b`, pulled back onto the unit sphere. Rounding leaves |q| a few ulp from 1; one Newton
+ * step for 1/|q|, `f = 1 - (|q|² - 1) / 2`, fixes that without a square root or a division.
+ * Returns null when the result is far from unit, i.e. the inputs were not unit quaternions.
+ */
+function blendUnit(
+  aw: number,
+  ax: number,
+  ay: number,
+  az: number,
+  bw: number,
+  bx: number,
+  by: number,
+  bz: number,
+  ka: number,
+  kb: number,
+): Quat | null {
   const w = ka * aw + kb * bw;
   const x = ka * ax + kb * bx;
   const y = ka * ay + kb * by;
   const z = ka * az + kb * bz;
-  // One Newton step for 1/|q| pulls the few-ulp rounding drift back onto the unit sphere.
   const e = w * w + x * x + y * y + z * z - 1;
   if (e < 1e-6 && e > -1e-6) {
     const f = 1 - 0.5 * e;
     return { w: w * f, x: x * f, y: y * f, z: z * f };
   }
-  return normalize({ w, x, y, z });
+  return null;
 }
 
 /**

@@ -17,32 +17,84 @@ export type Mat3Out = number[] | Float64Array | Float32Array;
 export function toMatrix(q: Quat): Mat3;
 export function toMatrix<T extends Mat3Out>(q: Quat, out: T): T;
 export function toMatrix(q: Quat, out?: Mat3Out): Mat3 | Mat3Out {
+  const w = q.w;
+  const x = q.x;
+  const y = q.y;
+  const z = q.z;
+  const e = w * w + x * x + y * y + z * z - 1;
+  // Kept small so that it inlines; anything but a unit quaternion takes the general path.
+  if (!(e < 1e-9 && e > -1e-9)) return toMatrixGeneral(q, out);
+  // 2 / |q|² = 2 (1 - e + e² …), and e² < 1e-18 here, so no division is needed.
+  const s = 2 - 2 * e;
+  const xs = x * s;
+  const ys = y * s;
+  const zs = z * s;
+  const wx = w * xs;
+  const wy = w * ys;
+  const wz = w * zs;
+  const xx = x * xs;
+  const xy = x * ys;
+  const xz = x * zs;
+  const yy = y * ys;
+  const yz = y * zs;
+  const zz = z * zs;
+  if (out === undefined) {
+    return [
+      1 - (yy + zz),
+      xy - wz,
+      xz + wy,
+      xy + wz,
+      1 - (xx + zz),
+      yz - wx,
+      xz - wy,
+      yz + wx,
+      1 - (xx + yy),
+    ];
+  }
+  out[0] = 1 - (yy + zz);
+  out[1] = xy - wz;
+  out[2] = xz + wy;
+  out[3] = xy + wz;
+  out[4] = 1 - (xx + zz);
+  out[5] = yz - wx;
+  out[6] = xz - wy;
+  out[7] = yz + wx;
+  out[8] = 1 - (xx + yy);
+  return out;
+}
+
+/** {@link toMatrix} for a quaternion that is not unit: divide by |q|², rescaling extreme magnitudes. */
+function toMatrixGeneral(q: Quat, out?: Mat3Out): Mat3 | Mat3Out {
   let w = q.w;
   let x = q.x;
   let y = q.y;
   let z = q.z;
   let n2 = w * w + x * x + y * y + z * z;
-  let s: number;
-  const e = n2 - 1;
-  if (e < 1e-9 && e > -1e-9) {
-    // Unit (to rounding): 2 / n² = 2 (1 - e + e² ...) and e² < 1e-18, so skip the division.
-    s = 2 - 2 * e;
-  } else {
-    if (!(n2 > 1e-290 && n2 < 1e290)) {
-      const m = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
-      if (m === 0 || !Number.isFinite(m)) {
-        throw new RangeError(
-          'toMatrix: the quaternion must be non-zero and finite to describe a rotation; pass e.g. 1 + 0i + 0j + 0k.',
-        );
-      }
-      w /= m;
-      x /= m;
-      y /= m;
-      z /= m;
-      n2 = w * w + x * x + y * y + z * z;
+  if (!(n2 > 1e-290 && n2 < 1e290)) {
+    const m = Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z));
+    if (m === 0 || !Number.isFinite(m)) {
+      throw new RangeError(
+        'toMatrix: the quaternion must be non-zero and finite to describe a rotation; pass e.g. 1 + 0i + 0j + 0k.',
+      );
     }
-    s = 2 / n2;
+    w /= m;
+    x /= m;
+    y /= m;
+    z /= m;
+    n2 = w * w + x * x + y * y + z * z;
   }
+  return fill(w, x, y, z, 2 / n2, out);
+}
+
+/** The matrix entries for `q = (w, x, y, z)` with `s = 2 / |q|²`, into `out` or a new array. */
+function fill(
+  w: number,
+  x: number,
+  y: number,
+  z: number,
+  s: number,
+  out?: Mat3Out,
+): Mat3 | Mat3Out {
   const xs = x * s;
   const ys = y * s;
   const zs = z * s;
