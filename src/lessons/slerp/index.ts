@@ -620,19 +620,23 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
 
     let degenerate: string;
     if (lf.regime === 'near-equal') {
-      degenerate = `Here Ω = ${lf.omega.toExponential(2).replace('-', '−')} rad, so sin Ω is almost 0 and Eq 5 is close to 0/0. The app computes Ω as the polar angle of q₁q₀*, with atan2 (accurate to the last digit), not acos(q₀·q₁), which loses half its digits near 1. Then sin((1−t)Ω)/sin Ω and sin(tΩ)/sin Ω are accurate, and they tend to 1 − t and t: at Ω = 0 exactly the app uses those limits, so slerp becomes lerp of two equal keys. No NaN.`;
+      degenerate = `Here Ω = ${lf.omega.toExponential(2).replace('-', '−')} rad, so sin Ω is almost 0 and Eq 5 is close to 0/0. The app computes Ω as the polar angle of q₁q₀*, with atan2 (accurate to the last digit), not acos(q₀·q₁), which loses half its digits near 1. Then sin((1−t)Ω)/sin Ω and sin(tΩ)/sin Ω are accurate, and they tend to 1 − t and t: at Ω = 0 exactly the app uses those limits, so slerp becomes lerp of two equal keys, and every number on screen stays finite.`;
     } else if (lf.regime === 'opposite') {
       degenerate =
-        'Here q₁ = −q₀: Ω = π and sin Ω = 0, so Eq 5 is 0/0 and every great circle through q₀ and −q₀ would do; q₁q₀⁻¹ = −1 has no unique axis for Eq 6 either. The app’s literal forms follow the circle through i q₀ (a full 360° turn), and the shortest path flips q₁ to q₀: no motion, no NaN. The equation panels say the formulas do not apply.';
+        'Here q₁ = −q₀: Ω = π and sin Ω = 0, so Eq 5 is 0/0 and every great circle through q₀ and −q₀ would do; q₁q₀⁻¹ = −1 has no unique axis for Eq 6 either. The app’s literal forms follow the circle through i q₀ (a full 360° turn), and the shortest path flips q₁ to q₀: no motion, and every number stays finite. The equation panels say the formulas do not apply.';
     } else {
       degenerate = `Eq 5 needs sin Ω ≠ 0. At Ω → 0 (near-equal keys) it becomes 0/0; the app computes Ω with atan2 and uses the limits 1 − t and t at Ω = 0. At Ω = π (q₁ = −q₀) the keys are the same orientation but no great circle is preferred. Try the “Near-equal keys” and “Opposite keys” presets: here Ω = ${fmtDeg(lf.omega / DEG, 1)}.`;
     }
     setLive('degenerate-text', degenerate);
   };
 
-  const renderT = (): void => {
+  /** The scene and the chart cursor: cheap, every frame while playing. */
+  const renderMotion = (): void => {
     scene.setT(state.t, interps, state.follow);
     chart.setT(state.t);
+  };
+  /** The numbers in the text and panels: each causes layout, so playback refreshes them at 5 Hz. */
+  const renderNumbers = (): void => {
     const lerpQ = interps[2]!.at(state.t);
     const n = norm(lerpQ);
     setLive(
@@ -656,6 +660,10 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     stage.describe(
       `Two ghost planes at q₀ and q₁ and a plane at t = ${state.t.toFixed(2)} following ${METHOD_LABELS[state.follow]}. Trails shown: ${state.show.map((x) => METHOD_LABELS[x]).join(', ') || 'none'}.`,
     );
+  };
+  const renderT = (): void => {
+    renderMotion();
+    renderNumbers();
   };
 
   const render = (): void => {
@@ -700,6 +708,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     playButton.setAttribute('aria-pressed', 'true');
     let t = state.t >= 1 ? 0 : state.t;
     let held = 0;
+    let sinceNumbers = 0;
     stopPlay = stage.animate((dt) => {
       if (reducedMotion) {
         // Reduced motion: jump between the markers (steps of 0.1) twice a second, no sweeping.
@@ -713,7 +722,12 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       if (t > 1 + 1e-9) t = 0;
       state = { ...state, t: Math.min(t, 1) };
       tSlider.set(state.t);
-      renderT();
+      renderMotion();
+      sinceNumbers += dt;
+      if (sinceNumbers >= 0.2 || reducedMotion) {
+        sinceNumbers = 0;
+        renderNumbers();
+      }
       return true;
     });
   }
@@ -723,6 +737,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     stopPlay = null;
     playButton.textContent = '▶ Play';
     playButton.setAttribute('aria-pressed', 'false');
+    renderNumbers();
     url.write(schema, toUrl(state));
   }
 

@@ -1,0 +1,197 @@
+/**
+ * The slerp lesson in Chromium: play/pause, the t slider, the shortest-path switch on the long arc,
+ * degenerate keys, the MATLAB listing's iteration control, active switch and run, and the copy
+ * buttons.
+ */
+import type { Page } from '@playwright/test';
+import { expect, openLesson, settledHash, test } from './fixtures';
+
+async function setRange(page: Page, testid: string, value: number): Promise<void> {
+  await page.getByTestId(testid).evaluate((el, v) => {
+    const input = el as HTMLInputElement;
+    input.value = String(v);
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+  }, value);
+}
+
+const tValue = (page: Page) =>
+  page.getByTestId('slerp-t').evaluate((el) => Number((el as HTMLInputElement).value));
+
+test.describe('slerp lesson', () => {
+  test('play moves t forward and pause stops it where it is, and the URL keeps t', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp', { query: 't=0.1' });
+    const play = page.getByTestId('slerp-play');
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    const before = await tValue(page);
+    await play.click();
+    await expect(play).toHaveAttribute('aria-pressed', 'true');
+    await expect.poll(() => tValue(page)).toBeGreaterThan(before + 0.05);
+    await play.click();
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    const paused = await tValue(page);
+    await page.waitForTimeout(400);
+    expect(await tValue(page)).toBe(paused);
+    const hash = await settledHash(page);
+    expect(Number(new URLSearchParams(hash.split('?')[1]).get('t'))).toBeCloseTo(paused, 3);
+  });
+
+  test('the t slider moves the chart cursor and updates the Eq 5 panel and the lerp norm', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    const cursor = page.locator('.slerp-chart-cursor');
+    const x0 = Number(await cursor.getAttribute('x1'));
+    await setRange(page, 'slerp-t', 0.5);
+    const x1 = Number(await cursor.getAttribute('x1'));
+    expect(x1).toBeGreaterThan(x0);
+    await expect(page.locator('.slerp-readout')).toContainText('t = 0.500');
+    await expect(page.locator('[data-eq="eq5"]')).toContainText('0.500');
+    // Raw lerp's norm dips below 1 in the middle, and the text shows it live.
+    const text = await page.locator('[data-live="lerp-now"]').textContent();
+    const norm = Number(/\|q\| = ([\d.]+)/.exec(text ?? '')![1]);
+    expect(norm).toBeLessThan(0.95);
+    expect(norm).toBeGreaterThan(0.5);
+  });
+
+  test('the long-arc preset turns the shortest path off and shows the 250° arc; switching it on takes the 110° way', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    await page.locator('[data-preset="long-arc"]').click();
+    const shortest = page.getByTestId('slerp-shortest');
+    await expect(shortest).toHaveAttribute('aria-pressed', 'false');
+    const status = page.getByTestId('slerp-arc-status');
+    await expect(status).toContainText('long arc, 250°');
+    await expect(status).toHaveAttribute('data-long', 'true');
+    await expect(page.locator('.slerp-swept-label')).toHaveText('250° the long way');
+    await expect(page.locator('.slerp-swept-label')).toBeVisible();
+    // The chart's y axis reaches past 180° for the long arc, and its slerp line ends at 250°.
+    await expect(page.locator('.slerp-chart-grid text', { hasText: '270°' })).toHaveCount(1);
+    const chartTitle = page.locator('.slerp-chart-svg > title');
+    await expect(chartTitle).toContainText('slerp ends at 250°');
+    const hash = await settledHash(page);
+    expect(hash).toContain('short=0');
+
+    await shortest.click();
+    await expect(shortest).toHaveAttribute('aria-pressed', 'true');
+    await expect(status).toContainText('turns 110°');
+    await expect(status).toHaveAttribute('data-long', 'false');
+    await expect(page.locator('.slerp-swept-label')).toBeHidden();
+    await expect(chartTitle).toContainText('slerp ends at 110°');
+  });
+
+  test('flipping q1 to −q1 keeps the orientation but fixes the literal long arc', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    await page.locator('[data-preset="long-arc"]').click();
+    await expect(page.getByTestId('slerp-arc-status')).toContainText('long arc');
+    await page.getByTestId('slerp-flip').click();
+    await expect(page.getByTestId('slerp-arc-status')).toContainText('≥ 0');
+    await expect(page.getByTestId('slerp-arc-status')).toContainText('110°');
+  });
+
+  test('near-equal and opposite keys show no NaN anywhere and explain the stable form', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    for (const preset of ['near-equal', 'opposite']) {
+      for (const shortestOn of [true, false]) {
+        await page.locator(`[data-preset="${preset}"]`).click();
+        const shortest = page.getByTestId('slerp-shortest');
+        if ((await shortest.getAttribute('aria-pressed')) !== String(shortestOn))
+          await shortest.click();
+        await setRange(page, 'slerp-t', 0.5);
+        const body = await page.locator('article[data-lesson="slerp"]').innerText();
+        expect(body).not.toMatch(/NaN|Infinity/);
+      }
+    }
+    await page.locator('[data-preset="near-equal"]').click();
+    await expect(page.locator('[data-live="degenerate-text"]')).toContainText('atan2');
+    await page.locator('[data-preset="opposite"]').click();
+    await expect(page.locator('[data-live="degenerate-text"]')).toContainText('q₁ = −q₀');
+  });
+
+  test('the trail toggles hide and show a method in the chart, and the URL remembers them', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    const euler = page.locator('.slerp-method-toggle[data-method="euler"]');
+    await euler.click();
+    await expect(euler).toHaveAttribute('aria-pressed', 'false');
+    await expect(page.locator('.line-euler')).toBeHidden();
+    const hash = await settledHash(page);
+    expect(decodeURIComponent(hash)).toContain('show=slerp,nlerp,lerp');
+    await euler.click();
+    await expect(page.locator('.line-euler')).toBeVisible();
+  });
+
+  test('the iteration control redraws every vector of the loop: 2 iterations draw the 3 vectors of Figure 6', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    const plot = page.locator('.slerp-matlab-svg');
+    await expect(plot).toHaveAttribute('data-vectors', '101');
+    await setRange(page, 'matlab-iterations', 2);
+    await expect(plot).toHaveAttribute('data-vectors', '3');
+    await expect(page.locator('.slerp-line[data-line="1"]')).toHaveText('iterations = 2;');
+    await expect(page.locator('.slerp-matlab-caption')).toContainText(
+      '2 iterations draw 3 vectors',
+    );
+    await expect(page.locator('.slerp-matlab-output')).toContainText('−1.0000    0.5000    1.0000');
+    expect(await settledHash(page)).toContain('n=2');
+    await setRange(page, 'matlab-iterations', 37);
+    await expect(plot).toHaveAttribute('data-vectors', '38');
+  });
+
+  test('the active switch turns the loop the other way, ending at (1, 0.5, −1)', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    await page.getByTestId('matlab-active').click();
+    await expect(page.getByTestId('matlab-active')).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.locator('.slerp-matlab-output')).toContainText('1.0000    0.5000   −1.0000');
+    await expect(page.locator('.slerp-line[data-line="14"]')).toContainText('quatconj(qi)');
+  });
+
+  test('running the listing highlights the executing line and ends on rotate3d', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp', { query: 'n=5' });
+    await page.getByTestId('matlab-run').click();
+    const current = page.locator('.slerp-line.is-current');
+    await expect(current).toHaveCount(1);
+    await expect(current).toHaveAttribute('aria-current', 'step');
+    await expect(page.getByTestId('matlab-run')).toHaveAttribute('aria-pressed', 'false', {
+      timeout: 8000,
+    });
+    await expect(current).toContainText('rotate3d');
+    // Stepping back to the first statement shows no vectors yet.
+    await setRange(page, 'matlab-step', 0);
+    await expect(page.locator('.slerp-matlab-svg')).toHaveAttribute('data-vectors', '0');
+    await expect(current).toContainText('v = [1 .5 1]');
+  });
+
+  test('the copy buttons put runnable MATLAB and NumPy code with the current keys and loop on the clipboard', async ({
+    page,
+    context,
+  }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    await openLesson(page, 'slerp', { query: 'n=7&q1=0,0,1,0' });
+    await page.getByTestId('copy-matlab').click();
+    await expect(page.locator('.slerp-copy-status')).toContainText('MATLAB');
+    const matlab = await page.evaluate(() => navigator.clipboard.readText());
+    expect(matlab).toContain('iterations = 7;');
+    expect(matlab).toContain("qi = quatinterp(pn,qn,1/iterations,'slerp');");
+    expect(matlab).toContain('q1 = quatnormalize([0 0 1 0]);');
+    expect(matlab).toContain('r = quatrotate(qi, r);');
+    await page.getByTestId('copy-python').click();
+    await expect(page.locator('.slerp-copy-status')).toContainText('NumPy/SciPy');
+    const python = await page.evaluate(() => navigator.clipboard.readText());
+    expect(python).toContain('import numpy as np');
+    expect(python).toContain('iterations = 7');
+    expect(python).toContain('q1 = quatnormalize([0, 0, 1, 0])');
+  });
+});
