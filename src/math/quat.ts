@@ -52,27 +52,36 @@ export function multiply(p: Quat, q: Quat): Quat {
   const x = a * f + b * e + c * h - d * g;
   const y = a * g - b * h + c * e + d * f;
   const z = a * h + b * g - c * f + d * e;
-  // NaN from finite input means ∞ - ∞ (components beyond ~1e154): redo it rescaled.
-  if (w !== w || x !== x || y !== y || z !== z) return rescaled(p, q, multiply);
+  // NaN from finite input means ∞ - ∞ (components beyond ~1e154): redo it rescaled. One sum
+  // tests all four (it is NaN if any is, and only costs a rescale for a legitimately infinite one).
+  const c0 = w + x + y + z;
+  if (c0 !== c0) return multiplyRescaled(p, q);
   return { w, x, y, z };
 }
 
 /**
- * `op(p, q)` for a bilinear `op`, computed as `op(p/m, q/n) · m n` so that intermediate products
- * cannot overflow into `∞ - ∞ = NaN`. The result may still be ±Infinity where the true value is.
+ * {@link multiply} computed as `((p/m)(q/n)) · m n`, so that intermediate products cannot overflow
+ * into `∞ - ∞ = NaN`. The result may still be ±Infinity where the true value is.
  */
-function rescaled(p: Quat, q: Quat, op: (p: Quat, q: Quat) => Quat): Quat {
+function multiplyRescaled(p: Quat, q: Quat): Quat {
   const m = maxAbs4(p);
   const n = maxAbs4(q);
   if (!Number.isFinite(m) || !Number.isFinite(n)) return nanQuat();
   if (m === 0 || n === 0) return { w: 0, x: 0, y: 0, z: 0 };
-  const r = op(scale(p, 1 / m), scale(q, 1 / n));
+  const a = p.w / m;
+  const b = p.x / m;
+  const c = p.y / m;
+  const d = p.z / m;
+  const e = q.w / n;
+  const f = q.x / n;
+  const g = q.y / n;
+  const h = q.z / n;
   const k = m * n;
   return {
-    w: mulKeepZero(r.w, k),
-    x: mulKeepZero(r.x, k),
-    y: mulKeepZero(r.y, k),
-    z: mulKeepZero(r.z, k),
+    w: mulKeepZero(a * e - b * f - c * g - d * h, k),
+    x: mulKeepZero(a * f + b * e + c * h - d * g, k),
+    y: mulKeepZero(a * g - b * h + c * e + d * f, k),
+    z: mulKeepZero(a * h + b * g - c * f + d * e, k),
   };
 }
 
@@ -393,7 +402,8 @@ export function rotateVector(q: Quat, v: Vec3): Vec3 {
   const rx = s * vx + d * x + c * (y * vz - z * vy);
   const ry = s * vy + d * y + c * (z * vx - x * vz);
   const rz = s * vz + d * z + c * (x * vy - y * vx);
-  if (rx !== rx || ry !== ry || rz !== rz) return rotateRescaled(q, v);
+  const c0 = rx + ry + rz;
+  if (c0 !== c0) return rotateRescaled(q, v);
   return { x: rx, y: ry, z: rz };
 }
 
@@ -403,7 +413,10 @@ function rotateRescaled(q: Quat, v: Vec3): Vec3 {
   const n = Math.max(Math.abs(v.x), Math.abs(v.y), Math.abs(v.z));
   if (!Number.isFinite(m) || !Number.isFinite(n)) return { x: NaN, y: NaN, z: NaN };
   if (m === 0 || n === 0) return { x: 0, y: 0, z: 0 };
-  const r = rotateVector(scale(q, 1 / m), { x: v.x / n, y: v.y / n, z: v.z / n });
+  const r = rotateVector(
+    { w: q.w / m, x: q.x / m, y: q.y / m, z: q.z / m },
+    { x: v.x / n, y: v.y / n, z: v.z / n },
+  );
   const k = m * m * n;
   return { x: mulKeepZero(r.x, k), y: mulKeepZero(r.y, k), z: mulKeepZero(r.z, k) };
 }
