@@ -46,7 +46,11 @@ export function splitProse(tex: string): { prose: boolean; text: string }[] {
   let i = 0;
   let mathStart = 0;
   const pushMath = (end: number) => {
-    const t = tex.slice(mathStart, end).trim();
+    // Trim, and drop a control space (`\ `) that the trim cut in half at either end.
+    const t = tex
+      .slice(mathStart, end)
+      .trim()
+      .replace(/(^|[^\\])\\$/, '$1');
     if (t && !/^(\\[ ,;:!]|\\quad|\\qquad|\s)*$/.test(t)) out.push({ prose: false, text: t });
   };
   let level = 0;

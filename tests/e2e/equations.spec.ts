@@ -1,0 +1,150 @@
+/**
+ * Equation panels in the browser: they follow the controls, "show as printed" shows the paper's
+ * misprint failing (E6, Eq 3), deep links open the state they promise, the errata page lists every
+ * entry with working links, and KaTeX stays off the home page.
+ */
+import { ERRATA, deepLink } from '../../src/equations/errata';
+import { expect, openLesson, test } from './fixtures';
+
+const VERMILLION = 'rgb(213, 94, 0)';
+
+test.describe('equation panels', () => {
+  test('the Eq 3 panel re-renders with the new numbers when a vector control changes', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product', { query: 'q=1,2,3&r=-2,1,0.5' });
+    const panel = page.locator('.lesson-text .eqp[data-eq="eq3"]').first();
+    const math = panel.locator('.eqp-math .katex-html');
+    // k component: x1 y2 − x2 y1 = 1·1 − (−2)·2 = 5.
+    await expect(math).toContainText('5.00k');
+    await expect(panel.locator('.eqp-check')).toHaveText(/^✓ holds \(\|lhs − rhs\| = /);
+
+    await page.locator('input[name="q-x"]').fill('2');
+    // Now 2·1 − (−2)·2 = 6, and the i and j brackets use the new x1 as well.
+    await expect(math).toContainText('6.00k');
+    await expect(math).not.toContainText('5.00k');
+    await expect(panel.locator('.eqp-check')).toHaveText(/^✓ holds/);
+    // The screen-reader MathML follows too (it is written when the browser is idle).
+    await expect(panel.locator('.katex-mathml').first()).toContainText('6.00');
+  });
+
+  test('"Show as printed" renders the paper’s Eq 3 with the same numbers and a failing residual (E6)', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product', { query: 'q=1,0,0&r=0,1,0' });
+    const panel = page.locator('.lesson-text .eqp[data-eq="eq3"]').first();
+    const check = panel.locator('.eqp-check');
+    await expect(check).toHaveText('✓ holds (|lhs − rhs| = 0)');
+    await expect(panel.locator('.eqp-erratum')).toContainText('The paper prints');
+    await expect(panel.locator('.eqp-erratum')).toContainText('E6');
+
+    const toggle = panel.getByRole('button', { name: 'Show as printed' });
+    await expect(toggle).toHaveAttribute('aria-pressed', 'false');
+    await toggle.click();
+    await expect(panel.locator('.eqp-printed-toggle')).toHaveAttribute('aria-pressed', 'true');
+    // V(ij) = k, but the printed formula gives −k: it misses by |k − (−k)| = 2.
+    await expect(check).toHaveText('✗ fails by 2.0');
+    await expect(check).toHaveCSS('color', VERMILLION);
+    await expect(panel.locator('.eqp-math .katex-html')).toContainText('−1.00k');
+
+    await panel.locator('.eqp-printed-toggle').click();
+    await expect(check).toHaveText(/^✓ holds/);
+  });
+
+  test('switches between the symbolic form and the numbers, and copies the TeX on screen', async ({
+    page,
+    context,
+  }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    await openLesson(page, 'cross-product', { query: 'q=1,2,3&r=-2,1,0.5' });
+    const panel = page.locator('.lesson-text .eqp[data-eq="eq3"]').first();
+    await panel.getByRole('button', { name: 'Symbolic' }).click();
+    await expect(panel.getByRole('button', { name: 'Symbolic' })).toHaveAttribute(
+      'aria-pressed',
+      'true',
+    );
+    await expect(panel.locator('.eqp-math .katex-html')).toContainText('(y1z2−y2z1)');
+    await panel.getByRole('button', { name: /Copy the TeX of Eq 3/ }).click();
+    await expect(panel.getByRole('button', { name: /Copy the TeX of Eq 3/ })).toHaveText(
+      'Copied ✓',
+    );
+    const copied = await page.evaluate(() => navigator.clipboard.readText());
+    expect(copied).toContain('V(\\mathbf{q}\\mathbf{r}) = (y_1 z_2 - y_2 z_1)\\mathbf{i}');
+    expect(copied).not.toContain('htmlData');
+  });
+
+  test('a deep link with eq=eq3&printed=1 opens Eq 3 as printed, failing', async ({ page }) => {
+    await openLesson(page, 'cross-product', { query: 'q=1,0,0&r=0,1,0&eq=eq3&printed=1' });
+    const panel = page.locator('.lesson-text .eqp[data-eq="eq3"]').first();
+    await expect(panel).toHaveClass(/is-printed/);
+    await expect(panel.locator('.eqp-check')).toHaveText('✗ fails by 2.0');
+  });
+});
+
+test.describe('errata page', () => {
+  test('lists every ERRATA.md entry in the paper’s order, each with both forms in KaTeX and a why', async ({
+    page,
+  }) => {
+    await page.goto('./#/errata');
+    const cards = page.locator('.erratum');
+    await expect(cards).toHaveCount(ERRATA.length);
+    await expect(page.locator('h1')).toHaveText('Errata: what the paper gets wrong');
+    const ids = await cards.evaluateAll((els) => els.map((e) => e.id.replace('erratum-', '')));
+    expect(ids).toEqual(ERRATA.map((e) => e.id));
+    for (const card of await cards.all()) {
+      // Mathematics is typeset by KaTeX; an entry that is prose only (a typo in a sentence) is text.
+      await expect(card.locator('.erratum-printed .errata-math')).not.toBeEmpty();
+      await expect(card.locator('.erratum-correct .errata-math')).not.toBeEmpty();
+      await expect(card.locator('.erratum-why')).not.toBeEmpty();
+    }
+    // The misprinted equations themselves are rendered by KaTeX.
+    await expect(page.locator('#erratum-E6 .erratum-printed .katex')).toHaveCount(1);
+    await expect(page.locator('#erratum-E7 .erratum-correct .katex')).toHaveCount(1);
+    await expect(page.locator('.katex-error')).toHaveCount(0);
+  });
+
+  test('every deep link opens its lesson on valid state, on the linked panel, failing when "as printed"', async ({
+    page,
+  }) => {
+    test.setTimeout(240_000);
+    await page.goto('./#/errata');
+    const hrefs = await page
+      .locator('.erratum-link a')
+      .evaluateAll((as) => as.map((a) => a.getAttribute('href')));
+    expect(hrefs).toEqual(ERRATA.map((e) => deepLink(e.link)));
+    for (const entry of ERRATA) {
+      const href = deepLink(entry.link);
+      await page.goto(`./${href}`);
+      await expect(
+        page.locator(`article[data-lesson="${entry.link.lesson}"]`),
+        href,
+      ).toHaveAttribute('data-ready', 'true');
+      // No param of the link was rejected or unknown.
+      await expect(page.locator('.notices'), href).toBeEmpty();
+      if (entry.link.equation) {
+        const panel = page.locator(`.eqp[data-eq="${entry.link.equation}"]`).first();
+        await expect(panel, href).toBeVisible();
+        if (entry.link.printed) {
+          await expect(panel, href).toHaveClass(/is-printed/);
+          await expect(panel.locator('.eqp-check'), href).toHaveText(/^✗ fails by /);
+        }
+      }
+    }
+  });
+
+  test('an erratum link from a panel scrolls to that entry', async ({ page }) => {
+    await page.goto('./#/errata?entry=E6');
+    await expect(page.locator('#erratum-E6')).toHaveClass(/is-target/);
+    await expect(page.locator('#erratum-E6')).toBeInViewport();
+  });
+});
+
+test('the home page downloads no KaTeX', async ({ page }) => {
+  const urls: string[] = [];
+  page.on('request', (r) => urls.push(r.url()));
+  await page.goto('./');
+  await expect(page.locator('h1')).toBeVisible();
+  await page.waitForLoadState('networkidle');
+  expect(urls.filter((u) => /katex/i.test(u))).toEqual([]);
+  expect(await page.locator('.katex').count()).toBe(0);
+});
