@@ -123,6 +123,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
   let disposed = false;
   let frames = 0;
   let raf = 0;
+  let ticking = false;
   let last = 0;
   const animations = new Set<(dt: number) => boolean>();
   const tracked = new Set<{ dispose(): void }>();
@@ -153,15 +154,22 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
     raf = 0;
     if (disposed) return;
     const dt = last ? Math.min((now - last) / 1000, 0.1) : 0;
-    for (const frame of [...animations]) {
-      let keep = false;
-      try {
-        keep = frame(dt);
-      } catch (error) {
-        animations.delete(frame);
-        throw error;
+    // A frame that changes the scene may call requestRender(); this tick draws anyway, and a second
+    // requestAnimationFrame here would double the ticks every frame.
+    ticking = true;
+    try {
+      for (const frame of [...animations]) {
+        let keep = false;
+        try {
+          keep = frame(dt);
+        } catch (error) {
+          animations.delete(frame);
+          throw error;
+        }
+        if (!keep) animations.delete(frame);
       }
-      if (!keep) animations.delete(frame);
+    } finally {
+      ticking = false;
     }
     render();
     if (animations.size > 0) {
@@ -173,7 +181,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
   }
 
   function requestRender(): void {
-    if (disposed || raf) return;
+    if (disposed || raf || ticking) return;
     // Without WebGL there is nothing to draw, but animations still drive the lesson's state.
     if (!renderer && animations.size === 0) return;
     raf = requestAnimationFrame(tick);
