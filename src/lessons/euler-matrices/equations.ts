@@ -360,8 +360,8 @@ export function modelMatrix(
     id: 'key-r',
     label: seq,
     title: 'The airplane’s rotation',
-    symbolic: T`R = R_${a}(${na})\,R_${b}(${nb})\,R_${c}(${nc}), \qquad \mathbf{q} = \mathbf{q}_${a}\,\mathbf{q}_${b}\,\mathbf{q}_${c}`,
-    substituted: T`R = ${matTex(product)}, \quad \mathbf{q} = ${quatTex(q)}`,
+    symbolic: T`\begin{aligned} R &= R_${a}(${na})\,R_${b}(${nb})\,R_${c}(${nc}) \\ \mathbf{q} &= \mathbf{q}_${a}(${na})\,\mathbf{q}_${b}(${nb})\,\mathbf{q}_${c}(${nc}) \end{aligned}`,
+    substituted: T`\begin{aligned} R &= ${matTex(product)} \\ \mathbf{q} &= ${quatTex(q)} \end{aligned}`,
     check: checkResidual(matDistance(product, toMatrix(q))),
   };
 }
