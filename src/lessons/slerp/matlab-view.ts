@@ -149,12 +149,12 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
   const output = el('pre', 'slerp-matlab-output');
   output.setAttribute('aria-label', 'What MATLAB printed');
   output.setAttribute('aria-live', 'off');
-  listingBox.append(pre, runRow, output);
+  listingBox.append(pre, runRow);
 
   // Figure -------------------------------------------------------------------------------------
   const figure = el('figure', 'slerp-matlab-figure');
   const plot = svg('svg', {
-    viewBox: '-165 -150 330 270',
+    viewBox: '-175 -175 350 320',
     role: 'img',
     tabindex: 0,
     class: 'slerp-matlab-svg',
@@ -166,7 +166,9 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
   plot.append(plotTitle, axesG, circleG, vectorsG);
   const figCaption = el('figcaption', 'slerp-matlab-caption');
   figure.append(plot, figCaption);
-  layout.append(listingBox, figure);
+  const results = el('div', 'slerp-matlab-results');
+  results.append(output, figure);
+  layout.append(listingBox, results);
 
   // Explanations and exports -------------------------------------------------------------------
   const exportsRow = el('div', 'control-row slerp-exports');
@@ -235,7 +237,7 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
 
   const drawAxes = (): void => {
     axesG.replaceChildren();
-    const L = 1.6;
+    const L = 1.85;
     const axes = [
       { name: 'x', d: [1, 0, 0], color: '#d62728' },
       { name: 'y', d: [0, 1, 0], color: '#2ca02c' },
@@ -245,7 +247,7 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
       const neg = a.d.map((c) => -c * L);
       const pos = a.d.map((c) => c * L);
       axesG.append(line(neg, pos, { stroke: a.color, 'stroke-width': 1.2, opacity: 0.55 }));
-      const [lx, ly] = project(pos[0]! * 1.08, pos[1]! * 1.08, pos[2]! * 1.08);
+      const [lx, ly] = project(pos[0]! * 1.1, pos[1]! * 1.1, pos[2]! * 1.1);
       const label = svg('text', {
         x: lx.toFixed(1),
         y: (ly + 4).toFixed(1),

@@ -189,7 +189,8 @@ export function createSceneView(stage: Stage): SceneView {
       }
       const slerpPath = paths.find((p) => p.method === 'slerp');
       if (sweptLabel && slerpPath) {
-        const mid = (TRAIL_SAMPLES - 1) / 2;
+        // A third of the way along: clear of the keys' labels and of the view's edge.
+        const mid = Math.round((TRAIL_SAMPLES - 1) / 3);
         sweptText.element.textContent = sweptLabel;
         sweptText.position.set(
           slerpPath.trail[3 * mid]!,
