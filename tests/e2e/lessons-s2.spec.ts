@@ -1,0 +1,216 @@
+/**
+ * Browser checks specific to the §2 lessons (algebra, cross-product, rotation-proof): controls move
+ * the scene and the panel numbers, deep links from the errata page open the right case, and bad
+ * input gets a message at the field without losing state.
+ */
+import type { Page } from '@playwright/test';
+import { expect, openLesson, test } from './fixtures';
+
+const frames = async (page: Page): Promise<number> =>
+  Number(await page.locator('.lesson-figure .stage').getAttribute('data-frames'));
+
+const panel = (page: Page, id: string) => page.locator(`.lesson-text figure.eqp[data-eq="${id}"]`);
+
+test.describe('cross-product lesson', () => {
+  test('a slider changes the scene, the Eq 3 numbers and the URL', async ({ page }) => {
+    await openLesson(page, 'cross-product');
+    const eq3 = panel(page, 'eq3');
+    await expect(eq3.locator('.eqp-check')).toContainText('✓ holds');
+    const before = await eq3.locator('.eqp-math').innerText();
+    const drawn = await frames(page);
+    const x1 = page.locator('input[name="q-x"]');
+    await x1.focus();
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowLeft');
+    await expect(eq3.locator('.eqp-math')).not.toHaveText(before);
+    await expect.poll(() => frames(page)).toBeGreaterThan(drawn);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('q=1.2,0.4,0.2');
+    await expect(eq3.locator('.eqp-check')).toContainText('✓ holds');
+  });
+
+  test('the E6 deep link opens Eq 3 as printed on q = i, r = j, where it fails', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product', { query: 'q=1,0,0&r=0,1,0&eq=eq3&printed=1' });
+    const eq3 = panel(page, 'eq3');
+    await expect(eq3).toHaveClass(/is-printed/);
+    await expect(eq3.locator('.eqp-check')).toContainText('✗ fails by 2');
+    await eq3.getByRole('button', { name: 'Show corrected' }).click();
+    await expect(eq3.locator('.eqp-check')).toContainText('✓ holds');
+  });
+
+  test('parallel vectors give a clear note and a zero cross product, never NaN', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product');
+    await page.getByRole('button', { name: 'Parallel', exact: true }).click();
+    await expect(page.locator('.cp-note')).toBeVisible();
+    await expect(page.locator('.cp-note')).toContainText('q × r = 0');
+    await expect(page.locator('.cp-readout')).toContainText('0 i + 0 j + 0 k');
+    await expect(page.locator('body')).not.toContainText('NaN');
+    for (const id of ['eq1-product', 'eq2', 'eq3', 'geometric', 'eq4'])
+      await expect(panel(page, id).locator('.eqp-check')).toContainText('✓ holds');
+  });
+
+  test('scalar parts make Eq 2 and Eq 4 fail, as their pure-only precondition says', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product', { query: 'a1=1&a2=2' });
+    await expect(panel(page, 'eq2').locator('.eqp-check')).toContainText('✗ fails');
+    await expect(panel(page, 'eq4').locator('.eqp-check')).toContainText('✗ fails');
+    await expect(panel(page, 'eq4').locator('.eqp-notes')).toContainText('pure quaternions only');
+  });
+});
+
+test.describe('rotation-proof lesson', () => {
+  test('θ turns Rq by 2θ: the readout and the Thm 2.2.2 panel follow the slider', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof', { query: 'theta=30&u=0,0,1&q=1,0,0' });
+    const readout = page.locator('.rp-readout');
+    await expect(readout).toContainText('60.0° (2θ = 60.0°)');
+    const drawn = await frames(page);
+    const theta = page.locator('input[name="theta"]');
+    await theta.focus();
+    for (let i = 0; i < 15; i++) await page.keyboard.press('ArrowRight');
+    await expect(readout).toContainText('90.0° (2θ = 90.0°)');
+    await expect(panel(page, 'thm222').locator('.eqp-math')).toContainText('45.0');
+    await expect(panel(page, 'thm222').locator('.eqp-check')).toContainText('✓ holds');
+    await expect.poll(() => frames(page)).toBeGreaterThan(drawn);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('theta=45');
+  });
+
+  test('the case selector switches the figure; case 1 keeps q = u and waits with the q sliders', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof');
+    await page.getByRole('button', { name: 'Case 1: q = u' }).click();
+    await expect(page.getByRole('button', { name: 'Case 1: q = u' })).toHaveAttribute(
+      'aria-pressed',
+      'true',
+    );
+    await expect(page.locator('input[name="q-x"]')).toBeDisabled();
+    await expect(page.locator('.rp-readout')).toContainText('none: this q lies along u');
+    await expect(page.locator('.scene-label', { hasText: 'q = u' })).toBeVisible();
+    await page.getByRole('button', { name: 'Case 2: q ⟂ u' }).click();
+    await expect(page.locator('input[name="q-x"]')).toBeEnabled();
+    await expect(page.locator('.scene-label', { hasText: '2θ =' })).toBeVisible();
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('case=2');
+  });
+
+  test('the T3 deep link opens case 2, whose printed “R u” fails while R q holds', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof', {
+      query: 'theta=30&u=0,0,1&q=1,0,0&case=2&eq=thm222',
+    });
+    await expect(page.getByRole('button', { name: 'Case 2: q ⟂ u' })).toHaveAttribute(
+      'aria-pressed',
+      'true',
+    );
+    const case2 = panel(page, 'case2');
+    await expect(case2.locator('.eqp-check')).toContainText('✓ holds');
+    await case2.getByRole('button', { name: 'Show as printed' }).click();
+    await expect(case2.locator('.eqp-check')).toContainText('✗ fails');
+  });
+
+  test('a zero axis in the link is ignored with a notice, and the lesson still works', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof', { query: 'u=0,0,0&theta=45' });
+    await expect(page.locator('.notice-url')).toContainText('u=0,0,0');
+    await expect(page.locator('.rp-readout')).toContainText('(2θ = 90.0°)');
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+});
+
+test.describe('algebra lesson', () => {
+  test('typing a quaternion updates the products; bad text shows a message at the field and keeps q', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra');
+    const field = page.getByLabel('q', { exact: true });
+    const commute = panel(page, 'commute');
+    await field.fill('i');
+    await page.getByLabel('r', { exact: true }).fill('j');
+    const shown = commute.locator('.eqp-math .katex-html');
+    await expect(shown).toContainText('1.00k');
+    await expect(page.locator('.al-readout')).toContainText('no: qr ≠ rq');
+    const before = (await shown.textContent()) ?? '';
+    const hash = await page.evaluate(() => location.hash);
+    await field.fill('2x + 3');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    const message = page.locator(`#${await field.getAttribute('id')}-error`);
+    await expect(message).toBeVisible();
+    await expect(message).toContainText('is not a quaternion');
+    await expect(shown).toHaveText(before);
+    await expect(page.locator('.al-readout')).toContainText('no: qr ≠ rq');
+    await page.waitForTimeout(200);
+    expect(await page.evaluate(() => location.hash)).toBe(hash);
+    await field.fill('1 + 2i');
+    await expect(field).not.toHaveAttribute('aria-invalid', 'true');
+  });
+
+  test('a coefficient slider moves the scene and the Def 2.0.1 numbers', async ({ page }) => {
+    await openLesson(page, 'algebra');
+    const def = panel(page, 'def201');
+    const before = await def.locator('.eqp-math').innerText();
+    const drawn = await frames(page);
+    await page.locator('input[name="q-d"]').focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(def.locator('.eqp-math')).not.toHaveText(before);
+    await expect(page.getByLabel('q', { exact: true })).toHaveValue('1 + 2i + 3j + 4.1k');
+    await expect.poll(() => frames(page)).toBeGreaterThan(drawn);
+  });
+
+  test('q = 0 says there is no inverse and Thm 2.1.1 as printed fails (E3), with no NaN', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra', {
+      query: 'q=0,0,0,0&r=1,2,0,0&s=0,0,3,1&eq=thm211&printed=1',
+    });
+    const thm = panel(page, 'thm211');
+    await expect(thm).toHaveClass(/is-printed/);
+    await expect(thm.locator('.eqp-check')).toContainText('✗ fails');
+    await thm.getByRole('button', { name: 'Show corrected' }).click();
+    await expect(thm.locator('.eqp-check')).not.toContainText('✗');
+    await expect(panel(page, 'conjugate').locator('.eqp-notes')).toContainText(
+      'q = 0 has no inverse',
+    );
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+
+  test('Table 1: picking k·i spells it out, and “show as printed” puts the paper’s −j back (E2)', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra', { query: 'cell=ij' });
+    const ki = page.locator('.al-cell[data-cell="ki"]');
+    await ki.click();
+    await expect(ki).toHaveAttribute('aria-pressed', 'true');
+    await expect(ki).toHaveText('j');
+    const table = panel(page, 'table1');
+    await expect(table.locator('.eqp-check')).toContainText('✓ holds');
+    await table.getByRole('button', { name: 'Show as printed' }).click();
+    await expect(ki).toHaveText('−j');
+    await expect(ki).toHaveClass(/is-printed/);
+    await expect(table.locator('.eqp-check')).toContainText('✗ fails by 2');
+    // The grid is one tab stop; arrow keys move the pick.
+    await ki.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(page.locator('.al-cell[data-cell="kj"]')).toBeFocused();
+    await expect(page.locator('.al-cell[data-cell="kj"]')).toHaveText('i');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('cell=kj');
+  });
+
+  test('the E4 deep link shows a pair that commutes, and the preset finds another', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra', { query: 'q=0,1,0,0&r=1,0,0,0' });
+    await expect(page.locator('.al-readout')).toContainText('yes: qr = rq');
+    await page.getByRole('button', { name: 'Paper’s example' }).click();
+    await expect(page.locator('.al-readout')).toContainText('no: qr ≠ rq');
+    await page.getByRole('button', { name: 'A pair that commutes' }).click();
+    await expect(page.locator('.al-readout')).toContainText('yes: qr = rq');
+    await expect(panel(page, 'commute').locator('.eqp-check')).toContainText('✓ holds');
+  });
+});
