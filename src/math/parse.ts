@@ -28,8 +28,8 @@ function readNumber(s: string): [number, number] | null {
 
 /**
  * Parses a quaternion typed by a student. Accepted forms (spaces optional, `−` and `*` allowed):
- * - algebraic: `1 + 2i - 3j + 4k`, `2i`, `-k`, `0.5 - j/2`-free forms such as `1e-3 + 2.5i`,
- *   with each of the real part, i, j and k given at most once, in any order;
+ * - algebraic: `1 + 2i - 3j + 4k`, `2i`, `-k`, `1e-3 + 2.5i`, `2*i + .5j`, with each of the real
+ *   part, i, j and k given at most once, in any order (coefficients are decimal numbers, no fractions);
  * - four numbers `[w, x, y, z]`: `[1, 2, 3, 4]`, `(1, 2, 3, 4)`, `1 2 3 4`, `1,2,3,4` or MATLAB's `[1 0 1 0]`.
  *
  * Returns `{ ok: true, value }` or `{ ok: false, error }` with a message naming the fix, e.g.
@@ -84,6 +84,9 @@ function parseList(text: string, s: string): ParseResult {
 }
 
 function parseAlgebraic(text: string, s: string): ParseResult {
+  // Spaces are dropped below, so "1 2i" must not silently become 12i.
+  if (/[\d.]\s+[\d.]/.test(s))
+    return fail(text, 'put + or - between the terms, as in a + bi + cj + dk');
   const src = s.replace(/ /g, '');
   const parts: Record<'w' | 'i' | 'j' | 'k', number | undefined> = {
     w: undefined,

@@ -48,6 +48,7 @@ describe('parseQuaternion', () => {
     expect(error('NaN')).toMatch(/is not a quaternion/);
     expect(error('Infinity')).toMatch(/is not a quaternion/);
     expect(error('1 + + 2i')).toMatch(/is not a quaternion/);
+    expect(error('1 2i')).toMatch(/put \+ or - between the terms/);
   });
 
   it('never throws and never yields NaN or Infinity, whatever is typed', () => {
