@@ -5,7 +5,7 @@
 import { cross, dot3, multiply, pure, quat, vectorPart } from '../math';
 import type { Quat, Vec3 } from '../math';
 import { checkResidual, quatDistance, quatScale, vecDistance, vecScale } from './check';
-import { correctEq3, printedEq3 } from './forms';
+import { correctEq3, eq3Brackets, printedEq3 } from './forms';
 import { factor, num, pureTex, quatTex } from './format';
 import type { EquationView } from './types';
 
@@ -66,15 +66,9 @@ function bracket(p: number, q: number, r: number, s: number): string {
   return `(${factor(p)} \\cdot ${factor(q)} - ${factor(r)} \\cdot ${factor(s)})`;
 }
 
-function eq3Rhs(a: Vec3, b: Vec3, kSign: '+' | '-'): string {
-  return (
-    bracket(a.y, b.z, b.y, a.z) +
-    String.raw`\mathbf{i} - ` +
-    bracket(a.x, b.z, b.x, a.z) +
-    String.raw`\mathbf{j} ${kSign} ` +
-    bracket(a.x, b.y, b.x, a.y) +
-    String.raw`\mathbf{k}`
-  );
+/** One bracket of Eq 3 worked out: `y_1 z_2 - y_2 z_1 &= a \\cdot b - c \\cdot d = v`. */
+function bracketLine(name: string, p: number, q: number, r: number, t: number): string {
+  return `${name} &= ${bracket(p, q, r, t).slice(1, -1)} = ${num(p * q - r * t)}`;
 }
 
 /**
@@ -93,8 +87,16 @@ export function eq3(qIn: QuatLike, rIn: QuatLike): EquationView {
   const scale = vecScale(lhs, right, wrong);
   const symbolic = (kSign: '+' | '-') =>
     String.raw`V(\mathbf{q}\mathbf{r}) = (y_1 z_2 - y_2 z_1)\mathbf{i} - (x_1 z_2 - x_2 z_1)\mathbf{j} ${kSign} (x_1 y_2 - x_2 y_1)\mathbf{k}`;
+  const [bi, bj, bk] = eq3Brackets(a, b);
+  // One line per bracket keeps the panel narrow, and the last line shows the sign of k.
   const lines = (kSign: '+' | '-', value: Vec3) =>
-    String.raw`\begin{aligned} V(\mathbf{q}\mathbf{r}) &= ${pureTex(lhs)} \\ \text{right side} &= ${eq3Rhs(a, b, kSign)} \\ &= ${pureTex(value)} \end{aligned}`;
+    [
+      String.raw`\begin{aligned} V(\mathbf{q}\mathbf{r}) &= ${pureTex(lhs)}`,
+      bracketLine('y_1 z_2 - y_2 z_1', a.y, b.z, b.y, a.z),
+      bracketLine('x_1 z_2 - x_2 z_1', a.x, b.z, b.x, a.z),
+      bracketLine('x_1 y_2 - x_2 y_1', a.x, b.y, b.x, a.y),
+      String.raw`\text{Eq 3 gives} &= (${num(bi)})\mathbf{i} - (${num(bj)})\mathbf{j} ${kSign} (${num(bk)})\mathbf{k} = ${pureTex(value)} \end{aligned}`,
+    ].join(' \\\\ ');
   const notes =
     isPure(q) && isPure(r)
       ? [PURE_NOTE]
