@@ -257,8 +257,8 @@ export const ERRATA: readonly ErratumEntry[] = [
     id: 'E9',
     kind: 'wrong',
     where: '§3.2, R = x₁x₂x₃ (proper Euler)',
-    printed: T`R = x_1 x_2 x_3,\ R_{12} = \cos\psi\sin\theta + \ldots,\ R_{22} = \ldots\cos\phi\sin\psi,\ R_{32} = -\sin\theta\cos\theta`,
-    correct: T`R = x_3 x_2 x_1,\ R_{12} = \cos\psi\sin\phi + \ldots,\ R_{22} = \ldots\cos\phi\cos\psi,\ R_{32} = -\sin\theta\cos\phi;\ \text{active: } R_z(\phi)R_x(\theta)R_z(\psi)`,
+    printed: T`\begin{gathered} R = x_1 x_2 x_3 \\ R_{12} = \cos\psi\sin\theta + \ldots \\ R_{22} = \ldots\cos\phi\sin\psi \\ R_{32} = -\sin\theta\cos\theta \end{gathered}`,
+    correct: T`\begin{gathered} R = x_3 x_2 x_1 = \bigl(R_z(\phi)R_x(\theta)R_z(\psi)\bigr)^{\mathsf{T}} \\ R_{12} = \cos\psi\sin\phi + \ldots \\ R_{22} = \ldots\cos\phi\cos\psi \\ R_{32} = -\sin\theta\cos\phi \end{gathered}`,
     why: 'x₁, x₂, x₃ are passive rotations; the printed R is Goldstein’s x₃x₂x₁ (not x₁x₂x₃, which differs in 7 entries) with three slipped factors.',
     link: {
       lesson: 'euler-matrices',
