@@ -14,6 +14,7 @@ import {
   taitBryanR,
   type EquationView,
 } from '../../equations';
+import { correctLockedR, printedLockedR } from '../../equations/forms';
 import { fromEuler, gimbalLock, toEuler, toMatrix } from '../../math';
 import type { Quat } from '../../math';
 import { DEG, SEQ, anglesOf, orientationOf, type GimbalState } from './state';
@@ -44,7 +45,34 @@ export function lockPanel(s: GimbalState): EquationView {
       : here
         ? 'β is −90° now, the other lock: there R depends only on α − γ.'
         : `β is ${deg(beta)} now; this panel keeps β = 90° and uses the α and γ of the sliders. Press “Lock: β = 90°” to see it in the scene.`;
-  return { ...view, notes: [note] };
+  // Stacked rather than on one line, so the panel fits the reading column without scrolling.
+  const given = T`\beta = \tfrac{\pi}{2},\ (\alpha, \gamma) = (${angleTex(alpha)}, ${angleTex(gamma)})`;
+  const stacked = (m: readonly number[], sum: boolean) =>
+    T`\begin{aligned} &${given} \\ R &= ${matTex(m)}${sum ? T` \\ \alpha + \gamma &= ${angleTex(alpha + gamma)}` : ''} \end{aligned}`;
+  const [head, simplified] = splitSymbolic(view.symbolic);
+  return {
+    ...view,
+    symbolic: simplified
+      ? T`\begin{aligned} ${head} \\ &= ${simplified} \end{aligned}`
+      : view.symbolic,
+    substituted: stacked(correctLockedR(alpha, gamma), true),
+    notes: [note],
+    erratum: view.erratum && {
+      ...view.erratum,
+      printed: {
+        ...view.erratum.printed,
+        substituted: stacked(printedLockedR(alpha, gamma), false),
+      },
+    },
+  };
+}
+
+/** Splits `R = A = B` at its last top-level ` = \begin{bmatrix}` into `R &= A` and `B`. */
+function splitSymbolic(tex: string): [string, string | null] {
+  const cut = tex.lastIndexOf(' = \\begin{bmatrix}');
+  const first = tex.indexOf(' = ');
+  if (cut <= first) return [tex, null];
+  return [`${tex.slice(0, first)} &= ${tex.slice(first + 3, cut)}`, tex.slice(cut + 3)];
 }
 
 /**

@@ -205,3 +205,27 @@ describe('the errata page’s deep links into euler-matrices', () => {
     });
   }
 });
+
+describe('the euler-matrices panels’ TeX', () => {
+  it('parses with KaTeX in every form, for every sequence and at ZXZ’s lock', async () => {
+    const { assertTex } = await import('../../../src/ui/katex');
+    for (const seq of SEQUENCES) {
+      for (const s of [
+        { ...base, seq },
+        { ...base, seq, theta2: 0, neg: true, axis: { x: 1, y: -2, z: 0.5 } },
+      ]) {
+        for (const view of [...allPanels(s), example180()]) {
+          const forms = [
+            view.symbolic,
+            view.substituted,
+            view.erratum?.printed.symbolic,
+            view.erratum?.printed.substituted,
+            view.erratum?.printedNote,
+          ];
+          for (const tex of forms)
+            if (tex !== undefined) expect(() => assertTex(tex), `${view.id}: ${tex}`).not.toThrow();
+        }
+      }
+    }
+  }, 30_000);
+});

@@ -168,3 +168,31 @@ describe('the errata page’s deep links into gimbal', () => {
     });
   }
 });
+
+describe('the gimbal panels’ TeX', () => {
+  it('parses with KaTeX in every form, at lock and away from it', async () => {
+    const { assertTex } = await import('../../../src/ui/katex');
+    for (const s of [
+      { alpha: 20, beta: 90, gamma: 30 },
+      { alpha: -170, beta: -90, gamma: 5 },
+      { alpha: 20, beta: 30, gamma: 40 },
+    ]) {
+      for (const view of [...textPanels(s), keyPanel(s)]) {
+        for (const tex of [
+          view.symbolic,
+          view.substituted,
+          view.erratum?.printed.symbolic,
+          view.erratum?.printed.substituted,
+        ]) {
+          if (tex !== undefined) expect(() => assertTex(tex), `${view.id}: ${tex}`).not.toThrow();
+        }
+      }
+    }
+  }, 30_000);
+
+  it('stacks the β = π/2 form so it fits the reading column', () => {
+    const view = lockPanel({ alpha: 20, beta: 90, gamma: 30 });
+    expect(view.substituted).toContain('\\begin{aligned}');
+    expect(view.symbolic).toContain('&= \\begin{bmatrix} 0 & 0 & 1 \\\\ \\sin(\\alpha + \\gamma)');
+  });
+});
