@@ -117,6 +117,8 @@ class MathArea {
 
   constructor(className: string) {
     this.element = make('div', className);
+    // Wide equations scroll sideways: keyboard users must be able to focus and scroll them (axe scrollable-region-focusable).
+    this.element.tabIndex = 0;
   }
 
   get current(): string {
@@ -138,7 +140,29 @@ class MathArea {
     this.prepared = next;
     this.tex = tex;
     this.index(next);
+    this.keyboardScroll();
   }
+
+  /**
+   * An equation wider than its panel scrolls sideways; a scrollable region must be reachable with
+   * the keyboard (WCAG 2.1.1, axe `scrollable-region-focusable`), so it joins the tab order only
+   * while it overflows. Checked after full renders only, to keep number patches cheap.
+   */
+  keyboardScroll(): void {
+    const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
+    if (overflows) {
+      this.element.tabIndex = 0;
+      this.element.setAttribute('role', 'region');
+      this.element.setAttribute('aria-label', `${this.label}, scrolls sideways`);
+    } else {
+      this.element.removeAttribute('tabindex');
+      this.element.removeAttribute('role');
+      this.element.removeAttribute('aria-label');
+    }
+  }
+
+  /** The panel's name for the scroll region, e.g. `Eq 3 equation`. */
+  label = 'Equation';
 
   /** Writes the MathML numbers now (tests and the a11y tree read them). */
   flush(): void {
@@ -261,6 +285,7 @@ export function createEquationPanel(
   head.append(label, ' ', title, printedBadge, tools);
 
   const math = new MathArea('eqp-math');
+  math.label = `${view.label} equation`;
   const check = make('p', 'eqp-check');
   const status = make('span', 'eqp-sr');
   status.setAttribute('role', 'status');
@@ -272,6 +297,8 @@ export function createEquationPanel(
   erratum.append(erratumText, printedButton);
 
   root.append(head, math.element, check, notes, erratum, status);
+  // KaTeX's fonts change the equation's width once they load.
+  void document.fonts?.ready.then(() => math.keyboardScroll());
   host.append(root);
 
   let lastCheck = '';
