@@ -104,6 +104,19 @@ export function rxyPanel(theta: number): EquationView {
   };
 }
 
+/** The two products of the 180° example, each as `product \\ = matrix` (for a static display). */
+export function exampleProducts(): [string, string] {
+  const left = multiplyMatrices(multiplyMatrices(rxMatrix(0), ryMatrix(0)), rzMatrix(Math.PI));
+  const right = multiplyMatrices(
+    multiplyMatrices(rxMatrix(Math.PI), ryMatrix(Math.PI)),
+    rzMatrix(0),
+  );
+  return [
+    T`\begin{gathered} R_x(0^\circ)\,R_y(0^\circ)\,R_z(180^\circ) \\ = ${matTex(left)} \end{gathered}`,
+    T`\begin{gathered} R_x(180^\circ)\,R_y(180^\circ)\,R_z(0^\circ) \\ = ${matTex(right)} \end{gathered}`,
+  ];
+}
+
 /** §3.1: R_x(θ) and R_y(θ), then R_z(θ) (E7), at the lesson's θ. */
 export function axisPanels(s: EulerState): EquationView[] {
   const t = s.theta * DEG;

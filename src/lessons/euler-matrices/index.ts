@@ -22,6 +22,7 @@ import {
   axisPanels,
   comparisonPanels,
   example180,
+  exampleProducts,
   keyPanels,
   properEulerPanels,
   signedAxisAngle,
@@ -123,7 +124,13 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     exampleBox.className = 'static-eq';
     exampleBox.setAttribute('aria-label', 'The paper’s 180° example');
     const exampleMath = document.createElement('div');
-    exampleMath.innerHTML = renderTex(example.substituted);
+    exampleMath.className = 'static-eq-row';
+    // Each product as its own display, side by side on wide screens and stacked on phones.
+    for (const tex of exampleProducts()) {
+      const one = document.createElement('div');
+      one.innerHTML = renderTex(tex);
+      exampleMath.append(one);
+    }
     const exampleCheck = document.createElement('figcaption');
     const line = checkLine(example.check);
     exampleCheck.className = 'static-eq-check';

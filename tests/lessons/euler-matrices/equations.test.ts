@@ -15,6 +15,7 @@ import {
   allPanels,
   axisPanels,
   example180,
+  exampleProducts,
   inverseView,
   modelMatrix,
   negativeView,
@@ -83,6 +84,7 @@ describe('the euler-matrices panels', () => {
     const at180 = axisPanels({ ...base, theta: 180 }).find((v) => v.id === 's31-rz')!;
     expect(at180.erratum?.printed.check.status).toBe('holds');
     expect(example180().check.status).toBe('holds');
+    for (const tex of exampleProducts()) expect(tex).toContain('-1.00 & 0 & 0');
   });
 
   it('shows the printed axis–angle formula giving q = 0 for the paper’s own 180° about z (E8)', () => {
