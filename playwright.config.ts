@@ -21,7 +21,8 @@ export default defineConfig({
   testMatch: '**/*.spec.ts',
   fullyParallel: false,
   workers: Number(process.env.E2E_WORKERS ?? 1),
-  timeout: 60_000,
+  // Generous: the suite shares a 2-core machine with builds and other test runs.
+  timeout: 90_000,
   expect: { timeout: 10_000 },
   forbidOnly: process.env.CI === 'true',
   retries: 0,

@@ -42,16 +42,18 @@ test('links to the errata page', async ({ page }) => {
 test('downloads neither three.js nor KaTeX and transfers at most 60 KB gzipped on a first visit', async ({
   page,
 }) => {
-  const responses: { url: string; bytes: number }[] = [];
-  page.on('requestfinished', async (request) => {
-    const sizes = await request.sizes();
-    responses.push({
-      url: request.url(),
-      bytes: sizes.responseBodySize + sizes.responseHeadersSize,
-    });
+  const pending: Promise<{ url: string; bytes: number }>[] = [];
+  page.on('requestfinished', (request) => {
+    pending.push(
+      request.sizes().then((sizes) => ({
+        url: request.url(),
+        bytes: sizes.responseBodySize + sizes.responseHeadersSize,
+      })),
+    );
   });
   await page.goto('./', { waitUntil: 'networkidle' });
   await expect(page.locator('.lesson-card')).toHaveCount(LESSONS.length);
+  const responses = await Promise.all(pending);
   const scripts = responses.map((r) => r.url).filter((u) => /\.(js|css)$/.test(u));
   for (const url of scripts) {
     expect(url, 'no three.js, stage or KaTeX chunk on the home page').not.toMatch(

@@ -59,6 +59,8 @@ for (const [index, lesson] of LESSONS.entries()) {
     });
 
     test('has no serious or critical accessibility violations', async ({ page }) => {
+      // axe over a page full of KaTeX takes a while on a loaded machine.
+      test.setTimeout(180_000);
       await openLesson(page, lesson.id);
       expect(await seriousA11yViolations(page)).toEqual([]);
     });
