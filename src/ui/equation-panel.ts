@@ -161,7 +161,7 @@ class MathArea {
     }
   }
 
-  /** The panel's name for the scroll region, e.g. `Eq 3 equation`. */
+  /** The panel's name for the scroll region, e.g. `Eq 3: Cross product`. */
   label = 'Equation';
 
   /** Writes the MathML numbers now (tests and the a11y tree read them). */
@@ -285,7 +285,7 @@ export function createEquationPanel(
   head.append(label, ' ', title, printedBadge, tools);
 
   const math = new MathArea('eqp-math');
-  math.label = `${view.label} equation`;
+  math.label = `${view.label}: ${view.title}`;
   const check = make('p', 'eqp-check');
   const status = make('span', 'eqp-sr');
   status.setAttribute('role', 'status');
