@@ -31,6 +31,13 @@ export function productName(a: Name, b: Name): string {
   return unitName(multiply(UNIT[a], UNIT[b]));
 }
 
+/** Darker shades of the axis colours for text, so labels meet WCAG contrast on white. */
+const TEXT_COLOURS: Record<string, string> = {
+  '#d62728': '#b81f20',
+  '#2ca02c': '#1d7a1d',
+  '#1f77b4': '#1a65a0',
+};
+
 export interface TableWidget {
   readonly element: HTMLElement;
   set(cell: Cell, printed: boolean): void;
@@ -241,7 +248,7 @@ export function cycleDiagram(): SVGSVGElement {
     t.setAttribute('y', String(node.at[1] + 5));
     t.setAttribute('text-anchor', 'middle');
     t.setAttribute('class', 'al-node-label');
-    t.setAttribute('fill', node.colour);
+    t.setAttribute('fill', TEXT_COLOURS[node.colour] ?? node.colour);
     t.textContent = node.label;
     svg.append(c, t);
   }
