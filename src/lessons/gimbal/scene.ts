@@ -234,7 +234,7 @@ export function createGimbalScene(stage: Stage): GimbalScene {
       if (n) {
         lost.set({ x: n.x * 2.1, y: n.y * 2.1, z: n.z * 2.1 });
         lostBack.set({ x: -n.x * 2.1, y: -n.y * 2.1, z: -n.z * 2.1 });
-        lostLabel.position.set(n.x * 2.35, n.y * 2.35, n.z * 2.35);
+        lostLabel.position.set(n.x * 1.85, n.y * 1.85, n.z * 1.85);
       }
     },
     dispose() {
