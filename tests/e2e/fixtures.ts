@@ -30,6 +30,13 @@ export const test = base.extend<{ problems: PageProblems }>({
       if (message.type() === 'error') errors.push(`console.error: ${message.text()}`);
     });
     page.on('pageerror', (error) => errors.push(`uncaught: ${error.message}`));
+    page.on('request', (request) => {
+      const url = new URL(request.url());
+      // Everything is bundled: no fonts, scripts or images from another host.
+      if (/^https?:$/.test(url.protocol) && url.hostname !== '127.0.0.1') {
+        failedRequests.push(`request to another host: ${request.url()}`);
+      }
+    });
     page.on('requestfailed', (request) => {
       failedRequests.push(
         `${request.method()} ${request.url()}: ${request.failure()?.errorText ?? 'failed'}`,
