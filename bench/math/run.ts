@@ -2,8 +2,8 @@
  * `npm run bench`: the math module against three.js's Quaternion and gl-matrix's quat.
  *
  * Each library runs in its own child process (fresh JIT, no shared inline caches) on the same
- * seeded inputs (./inputs.ts), with a warm-up, 21 timed samples and the median taken. The whole
- * set of processes runs ROUNDS times, interleaved, and the best median of each operation is kept,
+ * seeded inputs (./inputs.ts), with a warm-up, 401 short timed samples and the median taken. This
+ * repeats ROUNDS times (BENCH_ROUNDS, default 3) and the best median of each operation is kept,
  * which filters out noise from other work on the machine. The table gives median ns/op and the
  * ratio of ours to the fastest peer (≤ 1.0 means ours is at least as fast).
  */
@@ -12,8 +12,17 @@ import { fileURLToPath } from 'node:url';
 
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 3);
 const worker = fileURLToPath(new URL('./worker.ts', import.meta.url));
-const libraries = ['ours', 'three', 'gl-matrix', 'ours-batch', 'inline-batch'] as const;
-type Library = (typeof libraries)[number];
+const OPS = [
+  'multiply',
+  'rotateVector',
+  'slerp',
+  'toMatrix',
+  'toMatrix (out)',
+  'fromEuler XYZ',
+  'normalize',
+];
+const PEERS = ['ours', 'three', 'gl-matrix'] as const;
+type Library = (typeof PEERS)[number] | 'ours-batch' | 'inline-batch';
 
 function runChild(library: Library): Record<string, number> {
   const out = execFileSync(process.execPath, ['--import', 'tsx', worker, library], {
@@ -23,19 +32,23 @@ function runChild(library: Library): Record<string, number> {
   return (JSON.parse(out) as { results: Record<string, number> }).results;
 }
 
+// best[library][op] = lowest median over the rounds. The processes run back to back, in an order
+// that rotates every round, so that machine load affects the libraries alike.
 const best: Record<string, Record<string, number>> = {};
+const LIBRARIES: Library[] = [...PEERS, 'ours-batch', 'inline-batch'];
 for (let round = 0; round < ROUNDS; round++) {
-  for (const library of libraries) {
-    const results = runChild(library);
+  for (let k = 0; k < LIBRARIES.length; k++) {
+    const library = LIBRARIES[(k + round) % LIBRARIES.length]!;
     const slot = (best[library] ??= {});
-    for (const [op, ns] of Object.entries(results)) slot[op] = Math.min(slot[op] ?? Infinity, ns);
+    for (const [op, ns] of Object.entries(runChild(library)))
+      slot[op] = Math.min(slot[op] ?? Infinity, ns);
   }
   process.stderr.write(`round ${round + 1}/${ROUNDS} done\n`);
 }
 
 const fmt = (ns: number | undefined) => (ns === undefined ? '-' : ns.toFixed(2));
 const pad = (s: string, n: number) => s.padStart(n);
-const ops = Object.keys(best.ours!);
+const ops = OPS;
 const header = `| operation       | ours ns/op | three ns/op | gl-matrix ns/op | ratio ours / fastest peer |`;
 const lines = [
   header,

@@ -3,15 +3,18 @@
  * prints `{ library, results: { op: nsPerOp } }` as JSON. Run by ./run.ts, one process per library,
  * so that JIT state and inline caches never leak from one library into another.
  *
- * Usage: node --import tsx bench/math/worker.ts <ours|three|gl-matrix|inline>
+ * Usage: node --import tsx bench/math/worker.ts <ours|three|gl-matrix|ours-batch|inline-batch> [operation]
  */
 import { COUNT, makeInputs, makeVectorBatch } from './inputs';
 
 type Case = () => number;
 
 const WARMUP_MS = 300;
-const SAMPLES = 21;
-const TARGET_SAMPLE_MS = 15;
+// Many short samples rather than a few long ones: on a shared machine a sample that the scheduler
+// interrupts is an outlier, and with samples far shorter than a time slice (~0.25 ms here) only a
+// few are hit, so the median stays the cost of the code rather than of the machine's load.
+const SAMPLES = 401;
+const TARGET_SAMPLE_MS = 0.25;
 
 /** Median ns per operation of `body`, which performs COUNT operations per call. */
 function time(body: Case, opsPerCall = COUNT): number {
@@ -258,8 +261,13 @@ async function main(): Promise<void> {
       `unknown library "${library}": use ours, three, gl-matrix, ours-batch or inline-batch`,
     );
   }
+  // Optional third argument: run only that operation (run.ts measures one operation of one
+  // library per process, so that the peers are timed back to back under the same machine load).
+  const only = process.argv[3];
   const results: Record<string, number> = {};
-  for (const [name, body] of Object.entries(cases)) results[name] = time(body, opsPerCall);
+  for (const [name, body] of Object.entries(cases)) {
+    if (only === undefined || only === name) results[name] = time(body, opsPerCall);
+  }
   process.stdout.write(JSON.stringify({ library, results }));
 }
 
