@@ -304,7 +304,8 @@ export function createEquationPanel(
   let lastCheck = '';
   let lastStatus = '';
   let lastNotes = '';
-  let lastErratum = '';
+  // null, not '': a view without an erratum must still hide the erratum row on the first paint.
+  let lastErratum: string | null = null;
   let copyTimer: ReturnType<typeof setTimeout> | null = null;
   let cancelIdle: (() => void) | null = null;
   let visible = true;
