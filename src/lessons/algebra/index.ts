@@ -26,7 +26,7 @@ import {
   tableView,
 } from './equations';
 import { para, section, tex } from './prose';
-import { COLORS, createAlgebraScene, sceneScale } from './scene';
+import { COLORS, createAlgebraScene } from './scene';
 import {
   PRESETS,
   Q8,
@@ -80,7 +80,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
         'A quaternion is a number of the form $a + b\\mathbf{i} + c\\mathbf{j} + d\\mathbf{k}$, where $a, b, c, d$ are real numbers, $\\mathbf{i}, \\mathbf{j}, \\mathbf{k}$ are square roots of $-1$, and $\\mathbf{i}\\mathbf{j}\\mathbf{k} = -1$. The paper prints the last coefficient as $c$ again (erratum E1); a quaternion has four independent coefficients, so it must be $d$.',
       ),
       para(
-        'Type your own $\\mathbf{q}$, $\\mathbf{r}$ and $\\mathbf{s}$ under the figure, as <code>1 + 2i - 3j + 4k</code> or as four numbers <code>[1, 2, -3, 4]</code>, or drag the sliders for the coefficients of $\\mathbf{q}$. The figure draws their vector parts, $b\\mathbf{i} + c\\mathbf{j} + d\\mathbf{k}$, as arrows.',
+        'Type your own $\\mathbf{q}$, $\\mathbf{r}$ and $\\mathbf{s}$ under the figure, as <code>1 + 2i - 3j + 4k</code> or as four numbers <code>[1, 2, -3, 4]</code>, or drag the sliders for the coefficients of $\\mathbf{q}$. The figure draws their vector parts, $b\\mathbf{i} + c\\mathbf{j} + d\\mathbf{k}$, as arrows, each divided by the quaternion’s absolute value so that small and large ones read side by side.',
       ),
     );
     addPanels(def, (s) => [defView(s)]);
@@ -302,7 +302,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   );
   addRow('Commute?', rows.verdict);
   addRow(tex('|\\mathbf{q}\\mathbf{r}|'), rows.norm);
-  addRow('Axes', rows.scale);
+  addRow('Scale', rows.scale);
   const keyHost = document.createElement('div');
   keyHost.className = 'al-key';
   keyHost.append(readout);
@@ -324,7 +324,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       ? 'yes: qr = rq'
       : 'no: qr ≠ rq';
     rows.norm.textContent = `${formatPlain(norm(qr))} = |q||r| = ${formatPlain(norm(state.q))} · ${formatPlain(norm(state.r))}`;
-    rows.scale.textContent = `each axis arrow is ${formatPlain(1.5 / sceneScale(state))} units long`;
+    rows.scale.textContent = 'each arrow is V(x)/|x|: the quaternion divided by its absolute value';
     for (const { preset, button } of presetButtons) {
       const applied = preset.apply(state);
       button.setAttribute(

@@ -1,29 +1,29 @@
 /**
  * The algebra lesson's scene: the vector parts of q (orange) and r (blue) and of their products qr
- * (bluish green) and rq (vermillion), drawn to one scale that fits the longest on screen. When the
- * pair commutes, qr and rq coincide and share one label.
+ * (bluish green) and rq (vermillion), each divided by its absolute value so that all four read at
+ * the same size (a pure unit quaternion is drawn 1.3 long). When the pair commutes, qr and rq coincide and share one label.
  */
 import * as THREE from 'three';
-import { multiply, vectorPart } from '../../math';
+import { multiply, norm, vectorPart } from '../../math';
 import type { Quat } from '../../math';
 import { createArrow } from '../../render/arrow';
 import { createLabel } from '../../render/axes';
 import type { Stage } from '../../render/stage';
-import { commutator, vectorLength, type AlgebraState } from './state';
+import { commutator, type AlgebraState } from './state';
 
 export const COLORS = { q: '#E69F00', r: '#0072B2', qr: '#009E73', rq: '#D55E00' } as const;
 
-const FIT = 1.4;
+/** World length of a unit quaternion's vector part that is all vector (a pure unit quaternion). */
+export const FIT = 1.3;
 
-/** Numbers → world units: the longest vector part shown is drawn FIT long (1 for all-real input). */
-export function sceneScale(s: AlgebraState): number {
-  const longest = Math.max(
-    vectorLength(s.q),
-    vectorLength(s.r),
-    vectorLength(multiply(s.q, s.r)),
-    vectorLength(multiply(s.r, s.q)),
-  );
-  return longest > 1e-12 ? FIT / longest : 1;
+/**
+ * Numbers → world units for one quaternion: each is divided by its absolute value, so every arrow
+ * is at most FIT long and q, r and their products (|qr| = |q||r|) stay readable side by side.
+ * Zero has no direction: factor 0, and its arrow is hidden.
+ */
+export function arrowScale(q: Quat): number {
+  const n = norm(q);
+  return n > 0 ? FIT / n : 0;
 }
 
 export interface AlgebraScene {
@@ -51,7 +51,8 @@ export function createAlgebraScene(stage: Stage): AlgebraScene {
   for (const l of Object.values(labels)) group.add(l);
   const v = new THREE.Vector3();
 
-  const show = (key: keyof typeof arrows, q: Quat, k: number): void => {
+  const show = (key: keyof typeof arrows, q: Quat): void => {
+    const k = arrowScale(q);
     const p = vectorPart(q);
     v.set(p.x, p.y, p.z).multiplyScalar(k);
     arrows[key].set(v);
@@ -62,13 +63,12 @@ export function createAlgebraScene(stage: Stage): AlgebraScene {
 
   return {
     update(state) {
-      const k = sceneScale(state);
       const qr = multiply(state.q, state.r);
       const rq = multiply(state.r, state.q);
-      show('q', state.q, k);
-      show('r', state.r, k);
-      show('qr', qr, k);
-      show('rq', rq, k);
+      show('q', state.q);
+      show('r', state.r);
+      show('qr', qr);
+      show('rq', rq);
       const { commute } = commutator(state.q, state.r);
       labels.qr.element.textContent = commute ? 'V(qr) = V(rq)' : 'V(qr)';
       if (commute) labels.rq.visible = false;
