@@ -20,7 +20,13 @@ import {
   worst,
   type EquationView,
 } from '../../equations';
-import { rxMatrix, ryMatrix, rzMatrix } from '../../equations/forms';
+import {
+  correctProperEulerR,
+  printedProperEulerR,
+  rxMatrix,
+  ryMatrix,
+  rzMatrix,
+} from '../../equations/forms';
 import {
   conjugate,
   fromAxisAngle,
@@ -168,7 +174,7 @@ export function activeZxz(angles: readonly [number, number, number]): EquationVi
     label: '§3.2 active R',
     title: 'The same matrix, turning vectors',
     symbolic: T`R^{\mathsf{T}} = R_z(\phi)\,R_x(\theta)\,R_z(\psi), \qquad \mathbf{v}' = R^{\mathsf{T}}\mathbf{v}`,
-    substituted: T`R_z(${angleTex(phi)})\,R_x(${angleTex(theta)})\,R_z(${angleTex(psi)}) = ${matTex(product)}`,
+    substituted: T`\begin{gathered} R_z(${angleTex(phi)})\,R_x(${angleTex(theta)})\,R_z(${angleTex(psi)}) \\ = ${matTex(product)} \end{gathered}`,
     check: checkResidual(matDistance(product, reference)),
     notes: [
       'x₁, x₂, x₃ turn the frame, so R turns the frame; its transpose turns the airplane by +φ about z, then +θ about the new x′, then +ψ about the new z″ (scipy “ZXZ”).',
@@ -238,7 +244,22 @@ export function recoverZxz(
 /** §3.2: the printed/corrected R (E9), its active transpose, and recovering the angles. */
 export function properEulerPanels(s: EulerState): EquationView[] {
   const angles = zxzAngles(s);
-  const r = properEulerR(...angles);
+  const built = properEulerR(...angles);
+  // Stacked rather than on one line, so the panel fits a phone without scrolling.
+  const [phi, theta, psi] = angles;
+  const given = T`(\phi, \theta, \psi) = (${angleTex(phi)}, ${angleTex(theta)}, ${angleTex(psi)})`;
+  const stacked = (m: Mat3) => T`\begin{aligned} &${given} \\ R &= ${matTex(m)} \end{aligned}`;
+  const r: EquationView = {
+    ...built,
+    substituted: stacked(correctProperEulerR(phi, theta, psi)),
+    erratum: built.erratum && {
+      ...built.erratum,
+      printed: {
+        ...built.erratum.printed,
+        substituted: stacked(printedProperEulerR(phi, theta, psi)),
+      },
+    },
+  };
   const extra =
     s.seq === 'ZXZ'
       ? []
@@ -286,7 +307,7 @@ export function inverseView(q: Quat, transposed: Mat3 = transpose(toMatrix(q))):
     label: '§3.3.1 R⁻¹',
     title: 'The inverse of a rotation matrix',
     symbolic: T`R^{-1} = R^{\mathsf{T}}, \qquad R\,R^{\mathsf{T}} = I, \qquad R^{\mathsf{T}} = R(\mathbf{q}^*)`,
-    substituted: T`R^{\mathsf{T}} = ${matTex(transposed)}, \quad R\,R^{\mathsf{T}} = ${matTex(product)}`,
+    substituted: T`\begin{aligned} R^{\mathsf{T}} &= ${matTex(transposed)} \\ R\,R^{\mathsf{T}} &= ${matTex(product)} \end{aligned}`,
     check: checkResidual(residual),
     notes: [
       'The paper says a rotation matrix has “no unambiguous inverse” (E13). It has exactly one, its transpose: read it sideways.',
@@ -315,7 +336,7 @@ export function negativeView(q: Quat): EquationView {
     label: '§3.3.4 −q',
     title: '−q is the same rotation',
     symbolic: T`(-\mathbf{q})\,\mathbf{v}\,(-\mathbf{q})^* = \mathbf{q}\,\mathbf{v}\,\mathbf{q}^*, \qquad -\mathbf{q} = \cos\tfrac{2\pi - \alpha}{2} + \sin\tfrac{2\pi - \alpha}{2}\,(-\mathbf{u})`,
-    substituted: T`\begin{aligned} -\mathbf{q} &= ${quatTex(n)} \quad (${angleTex(TWO_PI - angle)} \text{ about } {-\mathbf{u}}) \\ R(-\mathbf{q}) &= ${matTex(Rn)} = R(\mathbf{q}) \end{aligned}`,
+    substituted: T`\begin{aligned} -\mathbf{q} &= ${quatTex(n)} \\ &= ${angleTex(TWO_PI - angle)} \text{ about } {-\mathbf{u}} \\ R(-\mathbf{q}) &= ${matTex(Rn)} \\ &= R(\mathbf{q}) \end{aligned}`,
     check: checkResidual(residual),
     notes: ['The sign cancels: (−q) v (−q)* = q v q*, so both turn every vector the same way.'],
     erratum: {
@@ -323,7 +344,7 @@ export function negativeView(q: Quat): EquationView {
       printedNote: T`-\mathbf{q} \text{ is “the opposite rotation about the opposite axis”}`,
       printed: {
         symbolic: T`R(-\mathbf{q}) = R(\mathbf{q})^{-1} = R(\mathbf{q})^{\mathsf{T}}`,
-        substituted: T`R(-\mathbf{q}) = ${matTex(Rn)}, \quad R(\mathbf{q})^{\mathsf{T}} = ${matTex(Rt)}`,
+        substituted: T`\begin{aligned} R(-\mathbf{q}) &= ${matTex(Rn)} \\ R(\mathbf{q})^{\mathsf{T}} &= ${matTex(Rt)} \end{aligned}`,
         check: checkResidual(matDistance(Rn, Rt)),
       },
     },

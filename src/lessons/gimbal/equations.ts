@@ -14,7 +14,12 @@ import {
   taitBryanR,
   type EquationView,
 } from '../../equations';
-import { correctLockedR, printedLockedR } from '../../equations/forms';
+import {
+  correctLockedR,
+  correctTaitBryanR,
+  printedLockedR,
+  printedTaitBryanR,
+} from '../../equations/forms';
 import { fromEuler, gimbalLock, toEuler, toMatrix } from '../../math';
 import type { Quat } from '../../math';
 import { DEG, SEQ, anglesOf, orientationOf, type GimbalState } from './state';
@@ -25,9 +30,22 @@ const deg = (rad: number): string => `${Number((rad / DEG).toFixed(2))}°`.repla
 
 /** §4.1 R(α, β, γ) = R_x(α) R_y(β) R_z(γ), corrected R21 (E10). */
 export function rPanel(s: GimbalState): EquationView {
-  const view = taitBryanR(...anglesOf(s));
+  const [alpha, beta, gamma] = anglesOf(s);
+  const view = taitBryanR(alpha, beta, gamma);
+  // Stacked rather than on one line, so the panel fits a phone without scrolling.
+  const given = T`(\alpha, \beta, \gamma) = (${angleTex(alpha)}, ${angleTex(beta)}, ${angleTex(gamma)})`;
+  const stacked = (m: readonly number[]) =>
+    T`\begin{aligned} &${given} \\ R &= ${matTex(m)} \end{aligned}`;
   return {
     ...view,
+    substituted: stacked(correctTaitBryanR(alpha, beta, gamma)),
+    erratum: view.erratum && {
+      ...view.erratum,
+      printed: {
+        ...view.erratum.printed,
+        substituted: stacked(printedTaitBryanR(alpha, beta, gamma)),
+      },
+    },
     notes: [
       'Active and intrinsic: the outer ring turns by α about x, the middle ring by β about the turned y′, the inner ring by γ about the twice-turned z″ (scipy “XYZ”).',
     ],
@@ -108,8 +126,8 @@ export function quaternionPanel(
     id: 's41-quat',
     label: '§4.1 q',
     title: 'The orientation as a quaternion: no singularity',
-    symbolic: T`\mathbf{q} = \mathbf{q}_x(\alpha)\,\mathbf{q}_y(\beta)\,\mathbf{q}_z(\gamma) \;\mapsto\; (\alpha, \beta, \gamma) \;\mapsto\; \mathbf{q}`,
-    substituted: T`\begin{aligned} \mathbf{q} &= ${quatTex(q)} \\ (\alpha, \beta, \gamma) &= (${angleTex(ra!)}, ${angleTex(rb!)}, ${angleTex(rg!)}) \\ \mathbf{q}_x\mathbf{q}_y\mathbf{q}_z &= ${quatTex(back)} \end{aligned}`,
+    symbolic: T`\begin{aligned} \mathbf{q} &= \mathbf{q}_x(\alpha)\,\mathbf{q}_y(\beta)\,\mathbf{q}_z(\gamma) \\ \to (\alpha, \beta, \gamma) &\to \mathbf{q}' = \mathbf{q}_x(\alpha)\,\mathbf{q}_y(\beta)\,\mathbf{q}_z(\gamma) = \pm\mathbf{q} \end{aligned}`,
+    substituted: T`\begin{aligned} \mathbf{q} &= ${quatTex(q)} \\ \to (\alpha, \beta, \gamma) &= (${angleTex(ra!)}, ${angleTex(rb!)}, ${angleTex(rg!)}) \\ \to \mathbf{q}' &= ${quatTex(back)} \end{aligned}`,
     check: checkResidual(residual),
     notes,
   };
