@@ -207,17 +207,19 @@ for (const id of ids) {
     .filter({ hasText: /play/i })
     .first();
   if ((await play.count()) > 0) {
-    const pressed = await play.getAttribute('aria-pressed');
-    if (pressed !== 'true') await play.click();
+    // Hold the element itself: its label changes to "Pause" once it plays.
+    const button = await play.elementHandle();
+    const pressed = await button.getAttribute('aria-pressed');
+    if (pressed !== 'true') await button.click();
     await page.waitForTimeout(300);
     await browser.startTracing(page, { categories: TRACE_CATEGORIES });
-    const intervals = await page.evaluate(frameIntervals, 3);
+    const intervals = await page.evaluate(frameIntervals, 2);
     const { tasks } = parseTrace(await browser.stopTracing());
     const busy = tasks.reduce((sum, task) => sum + (task.end - task.start), 0);
     row.frameP50 = quantile(intervals, 0.5);
     row.frameP95 = quantile(intervals, 0.95);
     row.workPerFrame = busy / Math.max(1, intervals.length);
-    if ((await play.getAttribute('aria-pressed')) === 'true') await play.click();
+    if ((await button.getAttribute('aria-pressed')) === 'true') await button.click();
   }
   rows.push(row);
   await context.close();
