@@ -55,6 +55,8 @@ export interface Stage {
 }
 
 const DEFAULT_POSITION: readonly [number, number, number] = [4.2, 3.1, 2.6];
+/** Vertical field of view, degrees, for a square or wide figure. */
+const BASE_FOV = 38;
 const DEFAULT_TARGET: readonly [number, number, number] = [0, 0, 0];
 const BACKGROUND = { light: '#eef1f5', dark: '#1d222b' };
 
@@ -93,7 +95,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
   host.append(root);
 
   const scene = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(38, 1, 0.05, 200);
+  const camera = new THREE.PerspectiveCamera(BASE_FOV, 1, 0.05, 200);
   camera.up.set(0, 0, 1);
   let home = {
     position: options.cameraPosition ?? DEFAULT_POSITION,
@@ -194,6 +196,15 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
     renderer.setSize(width, height, false);
     labels.setSize(width, height);
     camera.aspect = width / height;
+    // A tall, narrow figure (a phone, a thin iframe) keeps the horizontal field of view it would
+    // have when square, so the axes' labels stay inside the frame.
+    camera.fov =
+      camera.aspect >= 1
+        ? BASE_FOV
+        : Math.min(
+            75,
+            (2 * Math.atan(Math.tan((BASE_FOV * Math.PI) / 360) / camera.aspect) * 180) / Math.PI,
+          );
     camera.updateProjectionMatrix();
     requestRender();
   }
