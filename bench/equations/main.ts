@@ -70,7 +70,7 @@ declare global {
 const scenario = params.get('scenario');
 if (scenario && SCENARIOS[scenario]) {
   const build = SCENARIOS[scenario];
-  const panels = mountEquationPanels(host, build, 0);
+  const panels = mountEquationPanels<number>(host, build, 0);
   window.bench = {
     ready: true,
     renders: () => panels.panels.reduce((sum, p) => sum + p.renders, 0),
