@@ -25,7 +25,7 @@ import {
   propertiesView,
   tableView,
 } from './equations';
-import { para, section, tex } from './prose';
+import { para, section, tex } from '../../ui/prose-html';
 import { COLORS, createAlgebraScene } from './scene';
 import {
   PRESETS,

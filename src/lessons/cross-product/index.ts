@@ -11,7 +11,7 @@ import { createSlider, type Slider } from '../../ui/controls';
 import { mountEquationPanels } from '../../ui/equation-panel';
 import type { LessonContext, MountedLesson } from '../types';
 import { expandedProduct, eq2View, eq3View, eq4View, geometricForms } from './equations';
-import { para, section, tex } from './prose';
+import { para, section, tex } from '../../ui/prose-html';
 import { COLORS, createCrossScene, sceneScale } from './scene';
 import {
   COMPONENT_MAX,

@@ -27,7 +27,7 @@ import {
   properEulerPanels,
   signedAxisAngle,
 } from './equations';
-import { heading, inlineControls, para, section } from './prose';
+import { heading, inlineControls, para, section } from '../../ui/prose';
 import { createEulerScene } from './scene';
 import {
   ANGLE_AXES,

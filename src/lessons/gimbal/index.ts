@@ -15,7 +15,7 @@ import {
 import { mountEquationPanels, type EquationPanels } from '../../ui/equation-panel';
 import type { LessonContext, MountedLesson } from '../types';
 import { keyPanels, textPanels } from './equations';
-import { heading, para, section } from './prose';
+import { heading, para, section } from '../../ui/prose';
 import { createGimbalScene } from './scene';
 import {
   DEG,

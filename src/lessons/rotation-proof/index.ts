@@ -10,7 +10,7 @@ import { createSlider, type Slider } from '../../ui/controls';
 import { mountEquationPanels, type EquationPanels } from '../../ui/equation-panel';
 import type { LessonContext, MountedLesson } from '../types';
 import { case1View, case2View, case3View, measuredTurn, polarView, theoremView } from './equations';
-import { para, section, tex } from './prose';
+import { para, section, tex } from '../../ui/prose-html';
 import { COLORS, createProofScene } from './scene';
 import {
   AXIS_PRESETS,

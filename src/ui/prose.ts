@@ -1,8 +1,8 @@
 /**
- * Small DOM helpers for the lesson's reading column: paragraphs whose `$…$` parts are KaTeX
+ * Small DOM helpers for a lesson's reading column: paragraphs whose `$…$` parts are KaTeX
  * (inline), and section headings. Text is set as text, never parsed as HTML.
  */
-import { renderTex } from '../../ui/katex';
+import { renderTex } from './katex';
 
 /** Appends text to `parent`, rendering each `$…$` span with KaTeX (inline). */
 export function appendMath(parent: HTMLElement, text: string): void {

@@ -1,8 +1,9 @@
 /**
- * The lesson's reading column: sections and paragraphs whose `$…$` spans are rendered with KaTeX
- * (inline). Only the lesson's own static strings pass through here, never user input.
+ * A lesson's reading column from trusted HTML strings: sections and paragraphs whose `$…$` spans
+ * are rendered with KaTeX (inline). Only a lesson's own static strings pass through here, never
+ * user input (for text that must not be parsed as HTML, use ./prose).
  */
-import { renderTex } from '../../ui/katex';
+import { renderTex } from './katex';
 
 /** Inline KaTeX for a TeX string. */
 export function tex(source: string): string {
