@@ -134,7 +134,9 @@ test.describe('algebra lesson', () => {
     await field.fill('i');
     await page.getByLabel('r', { exact: true }).fill('j');
     const shown = commute.locator('.eqp-math .katex-html');
-    await expect(shown).toContainText('1.00k');
+    // qr = ij = k exactly. (A bare "1.00k" also matches the default state's "−1.00k", which let
+    // the test read `before` too early, on a loaded machine.)
+    await expect(shown).toContainText('=0+0i+0j+1.00k');
     await expect(page.locator('.al-readout')).toContainText('no: qr ≠ rq');
     const before = (await shown.textContent()) ?? '';
     const hash = await page.evaluate(() => location.hash);
