@@ -108,6 +108,8 @@ test.describe('errata page', () => {
   }) => {
     test.setTimeout(240_000);
     await page.goto('./#/errata');
+    // The errata page is lazy-loaded: wait for its links before reading them all at once.
+    await expect(page.locator('.erratum-link a')).toHaveCount(ERRATA.length);
     const hrefs = await page
       .locator('.erratum-link a')
       .evaluateAll((as) => as.map((a) => a.getAttribute('href')));
