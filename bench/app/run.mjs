@@ -1,5 +1,5 @@
 /**
- * App benchmark: `npm run bench:app [-- --no-build] [--runs=N]`.
+ * App benchmark: `npm run bench:app [-- --no-build] [--runs=N] [--only=id,id]`.
  * Builds, serves dist/ and drives the system Chromium through every lesson in the registry:
  *  - input: main-thread cost of one control input, p50/p95 over N inputs on the lesson's first
  *    range slider, 120 ms apart. From a Chromium trace, it is the busy time of the renderer main
@@ -18,6 +18,11 @@ import { startServer } from '../../tests/e2e/server.mjs';
 
 const args = process.argv.slice(2);
 const runs = Number(args.find((a) => a.startsWith('--runs='))?.slice(7) ?? 60);
+const only = args
+  .find((a) => a.startsWith('--only='))
+  ?.slice(7)
+  .split(',')
+  .filter(Boolean);
 const executablePath = findChromium();
 if (!executablePath) {
   console.error(INSTALL_HINT);
@@ -176,7 +181,7 @@ const ids = await (async () => {
   return list;
 })();
 
-for (const id of ids) {
+for (const id of ids.filter((x) => !only || only.includes(x))) {
   const { page, context, bytes, requests } = await firstVisit(`#/${id}`);
   const row = { page: id, bytes, requests };
   const gap = 120;
@@ -213,11 +218,12 @@ for (const id of ids) {
     if (pressed !== 'true') await button.click();
     await page.waitForTimeout(300);
     await browser.startTracing(page, { categories: TRACE_CATEGORIES });
-    const intervals = await page.evaluate(frameIntervals, 2);
+    const intervals = await page.evaluate(frameIntervals, 4);
     const { tasks } = parseTrace(await browser.stopTracing());
     const busy = tasks.reduce((sum, task) => sum + (task.end - task.start), 0);
     row.frameP50 = quantile(intervals, 0.5);
     row.frameP95 = quantile(intervals, 0.95);
+    row.framesOver20 = intervals.filter((v) => v > 20).length / Math.max(1, intervals.length);
     row.workPerFrame = busy / Math.max(1, intervals.length);
     if ((await button.getAttribute('aria-pressed')) === 'true') await button.click();
   }
@@ -238,6 +244,7 @@ const header = [
   'script p95 ms',
   'anim frame p50 ms',
   'anim frame p95 ms',
+  'frames > 20 ms',
   'anim main-thread ms/frame',
 ];
 const table = rows.map((r) => [
@@ -250,6 +257,7 @@ const table = rows.map((r) => [
   ms(r.scriptP95),
   ms(r.frameP50),
   ms(r.frameP95),
+  Number.isFinite(r.framesOver20) ? `${(100 * r.framesOver20).toFixed(1)}%` : '–',
   ms(r.workPerFrame),
 ]);
 const widths = header.map((h, i) => Math.max(h.length, ...table.map((row) => row[i].length)));

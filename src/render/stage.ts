@@ -62,13 +62,39 @@ const BACKGROUND = { light: '#eef1f5', dark: '#1d222b' };
 
 export const NO_WEBGL_MESSAGE = 'This 3D view needs WebGL. The equations and controls still work.';
 
+let softwareWebGL: boolean | undefined;
+
+/**
+ * Whether WebGL here runs on the CPU (SwiftShader, llvmpipe: headless Chromium, machines without a
+ * GPU driver). Asked once per page, with a throwaway context that is released at once.
+ */
+function isSoftwareWebGL(): boolean {
+  if (softwareWebGL !== undefined) return softwareWebGL;
+  softwareWebGL = false;
+  try {
+    const probe = document.createElement('canvas').getContext('webgl2');
+    if (probe) {
+      const info = probe.getExtension('WEBGL_debug_renderer_info');
+      const name = String(probe.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : probe.RENDERER));
+      softwareWebGL = /swiftshader|llvmpipe|softpipe|software/i.test(name);
+      probe.getExtension('WEBGL_lose_context')?.loseContext();
+    }
+  } catch {
+    // No WebGL at all: createRenderer reports that.
+  }
+  return softwareWebGL;
+}
+
 function createRenderer(canvas: HTMLCanvasElement): THREE.WebGLRenderer | null {
+  // A software renderer shades every sample on the CPU: 4× MSAA there costs more than a whole
+  // frame's drawing, so it gets aliased edges and 60 fps instead.
+  const antialias = !isSoftwareWebGL();
   try {
     // Ask for the context ourselves: a null context means "no WebGL" without three.js logging an
     // error, and passing it to the renderer keeps one context per stage.
     const gl = canvas.getContext('webgl2', {
       alpha: false,
-      antialias: true,
+      antialias,
       depth: true,
       stencil: false,
       premultipliedAlpha: true,
@@ -76,7 +102,7 @@ function createRenderer(canvas: HTMLCanvasElement): THREE.WebGLRenderer | null {
       powerPreference: 'default',
     });
     if (!gl) return null;
-    return new THREE.WebGLRenderer({ canvas, context: gl, antialias: true });
+    return new THREE.WebGLRenderer({ canvas, context: gl, antialias });
   } catch {
     return null;
   }
@@ -147,6 +173,10 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
   function render(): void {
     if (!renderer || !labels || contextLost || disposed) return;
     renderer.render(scene, camera);
+    // Hand the draw to the GPU process now, so it runs while this thread does style, layout and
+    // paint; otherwise it starts only when the frame is committed, and the commit waits for it
+    // (the whole draw, on a software renderer such as SwiftShader).
+    renderer.getContext().flush();
     labels.render(scene, camera);
     frames += 1;
     root.dataset.frames = String(frames);

@@ -8,7 +8,7 @@ test('shows the paper’s title, author and year', async ({ page }) => {
   await expect(page.locator('.byline')).toContainText('2017');
   await expect(page).toHaveTitle(/Quaternion Lab/);
   await expect(page.locator('meta[name="description"]')).toHaveAttribute('content', /Turner, 2017/);
-  await expect(page.locator('link[rel="icon"]')).toHaveAttribute('href', './favicon.svg');
+  await expect(page.locator('link[rel="icon"]')).toHaveAttribute('href', './favicon.png');
 });
 
 test('lists every lesson in the paper’s order as a card with title, section, summary and preview', async ({

@@ -11,6 +11,7 @@ import type { Quat } from '../../math';
 import { toThreeQuaternion, toThreeVector } from '../../render/adapter';
 import { createArrow, type Arrow } from '../../render/arrow';
 import { createLabel } from '../../render/axes';
+import { mergeColored } from '../../render/merge';
 import type { Stage } from '../../render/stage';
 import { createMarkers, createTrail, type Markers, type Trail } from '../../render/trail';
 import {
@@ -41,44 +42,38 @@ interface Model {
 function createModel(opacity: number, tint: string): Model {
   const group = new THREE.Group();
   const transparent = opacity < 1;
-  const body = new THREE.MeshStandardMaterial({
-    color: tint,
+  const dark = '#3b4452';
+  const geometry = mergeColored([
+    {
+      geometry: new THREE.CylinderGeometry(0.05, 0.08, 0.9, 16).rotateZ(-Math.PI / 2),
+      color: tint,
+    },
+    {
+      geometry: new THREE.ConeGeometry(0.05, 0.18, 16).rotateZ(-Math.PI / 2).translate(0.54, 0, 0),
+      color: dark,
+    },
+    { geometry: new THREE.BoxGeometry(0.26, 1.0, 0.02).translate(0.04, 0, 0), color: tint },
+    { geometry: new THREE.BoxGeometry(0.12, 0.36, 0.02).translate(-0.38, 0, 0), color: tint },
+    { geometry: new THREE.BoxGeometry(0.14, 0.02, 0.2).translate(-0.38, 0, 0.1), color: dark },
+  ]);
+  const material = new THREE.MeshStandardMaterial({
+    vertexColors: true,
     roughness: 0.55,
     metalness: 0.05,
     transparent,
     opacity,
     depthWrite: !transparent,
   });
-  const dark = new THREE.MeshStandardMaterial({
-    color: '#3b4452',
-    roughness: 0.6,
-    transparent,
-    opacity,
-    depthWrite: !transparent,
-  });
-  const fuselage = new THREE.Mesh(
-    new THREE.CylinderGeometry(0.05, 0.08, 0.9, 16).rotateZ(-Math.PI / 2),
-    body,
-  );
-  const nose = new THREE.Mesh(
-    new THREE.ConeGeometry(0.05, 0.18, 16).rotateZ(-Math.PI / 2).translate(0.54, 0, 0),
-    dark,
-  );
-  const wing = new THREE.Mesh(new THREE.BoxGeometry(0.26, 1.0, 0.02).translate(0.04, 0, 0), body);
-  const tail = new THREE.Mesh(new THREE.BoxGeometry(0.12, 0.36, 0.02).translate(-0.38, 0, 0), body);
-  const fin = new THREE.Mesh(new THREE.BoxGeometry(0.14, 0.02, 0.2).translate(-0.38, 0, 0.1), dark);
-  group.add(fuselage, nose, wing, tail, fin);
+  group.add(new THREE.Mesh(geometry, material));
   const arrow = createArrow({ color: PRIMARY, radius: 0.022, opacity });
   arrow.set(BODY_VECTOR);
   group.add(arrow.object);
-  const meshes = [fuselage, nose, wing, tail, fin];
   return {
     group,
     arrow,
     dispose() {
-      for (const m of meshes) m.geometry.dispose();
-      body.dispose();
-      dark.dispose();
+      geometry.dispose();
+      material.dispose();
       arrow.dispose();
     },
   };
@@ -115,9 +110,8 @@ export function createSceneView(stage: Stage): SceneView {
 
   const trails = new Map<Method, Trail>();
   const markers = new Map<Method, Markers>();
-  const beads = new Map<Method, THREE.Mesh>();
-  const beadGeometry = new THREE.SphereGeometry(0.065, 20, 14);
-  const beadMaterials: THREE.Material[] = [];
+  // A bead per method at the current t: one marker at the object's origin, moved by its position.
+  const beads = new Map<Method, Markers>();
   // Draw order: slerp first (widest), then the narrower lines on top of it.
   for (const method of METHODS) {
     const color = METHOD_COLORS[method];
@@ -129,16 +123,10 @@ export function createSceneView(stage: Stage): SceneView {
       capacity: MARKER_COUNT,
       radius: method === 'slerp' ? 0.045 : 0.032,
     });
-    const mat = new THREE.MeshStandardMaterial({
-      color,
-      roughness: 0.4,
-      emissive: color,
-      emissiveIntensity: 0.15,
-    });
-    beadMaterials.push(mat);
-    const bead = new THREE.Mesh(beadGeometry, mat);
-    bead.name = `bead-${method}`;
-    root.add(trail.object, mk.object, bead);
+    const bead = createMarkers({ color, capacity: 1, radius: 0.065 });
+    bead.set([0, 0, 0]);
+    bead.object.name = `bead-${method}`;
+    root.add(trail.object, mk.object, bead.object);
     trails.set(method, trail);
     markers.set(method, mk);
     beads.set(method, bead);
@@ -209,9 +197,9 @@ export function createSceneView(stage: Stage): SceneView {
       for (const method of METHODS) {
         const on = shown.includes(method);
         trails.get(method)!.object.visible =
-          on && trails.get(method)!.object.geometry.instanceCount > 0;
+          on && trails.get(method)!.object.geometry.drawRange.count > 0;
         markers.get(method)!.object.visible = on;
-        beads.get(method)!.visible = on;
+        beads.get(method)!.object.visible = on;
       }
       if (!shown.includes('slerp')) sweptText.visible = false;
       else if (sweptText.element.textContent) sweptText.visible = shortTrail.object.visible;
@@ -220,7 +208,7 @@ export function createSceneView(stage: Stage): SceneView {
       for (const f of interpolators) {
         const q = f.at(t);
         const tip = rotateVector(q, BODY_VECTOR);
-        beads.get(f.method)!.position.set(tip.x, tip.y, tip.z);
+        beads.get(f.method)!.object.position.set(tip.x, tip.y, tip.z);
         if (f.method === follow) {
           const n = norm(q);
           // q v q* with a non-unit q is a rotation scaled by |q|²: show that shrink on the model.
@@ -239,8 +227,7 @@ export function createSceneView(stage: Stage): SceneView {
       for (const trail of trails.values()) trail.dispose();
       for (const mk of markers.values()) mk.dispose();
       shortTrail.dispose();
-      beadGeometry.dispose();
-      for (const m of beadMaterials) m.dispose();
+      for (const bead of beads.values()) bead.dispose();
       label0.element.remove();
       label1.element.remove();
       sweptText.element.remove();
