@@ -29,9 +29,10 @@
  *
  * ## What a panel does
  * - Renders with KaTeX (`output: 'htmlAndMathml'`, so screen readers get MathML) only when the TeX
- *   string changed. When only the numbers changed it rewrites those numbers in place, in both the
- *   HTML and the MathML, which keeps a slider drag far under the 2 ms budget; any other change is a
- *   full KaTeX render.
+ *   string changed in more than its numbers. When only numbers changed, including their signs, the
+ *   parentheses of a negative factor, a term's `+`/`−` and exact zeros, it rewrites those in place:
+ *   the drawn HTML at once, the MathML when the browser is idle. A slider dragged through zero
+ *   never re-renders; a number that needs scientific notation (|x| < 10⁻³) still does.
  * - Shows the paper's label (Eq 3, Table 1, §3.2 R, …), a Symbolic / Numbers toggle, and a
  *   "Copy TeX" button that copies the TeX on screen.
  * - Shows the check line: `✓ holds (|lhs − rhs| = 2.2e−16)` in green or `✗ fails by 0.73` in
@@ -41,12 +42,15 @@
  * - Panels scrolled out of view defer their KaTeX work to idle time.
  */
 import type { EquationForm, EquationView } from '../equations';
-import { renderTex } from './katex';
+import { renderMathml, renderTex } from './katex';
 import {
   SLOT_ATTRIBUTE,
   changedSlots,
   checkLine,
   prepareTex,
+  slotDigits,
+  slotForm,
+  slotText,
   type PreparedTex,
 } from './panel-model';
 import { boolParam, type ParamSpec, type UrlState } from './url-state';
@@ -100,18 +104,72 @@ function toggleButton(label: string, pressed: boolean): HTMLButtonElement {
   return b;
 }
 
+/**
+ * A live slot in KaTeX's HTML, inside the wrapper that `\htmlData` made: the text of each atom KaTeX
+ * drew for it. A number always has four, `(`, `−`, `0.300` and `)`, the absent ones empty, so that
+ * a sign or a parenthesis coming or going is a change of text like any digit, and never a render.
+ */
+interface HtmlSlot {
+  readonly texts: readonly Text[];
+  value: string;
+  /**
+   * After an operator such as `\sin`, TeX spaces a number and a parenthesis differently: a slot
+   * there keeps its form (`0.500` stays unparenthesised), and a change of form renders afresh.
+   */
+  readonly rigid: boolean;
+}
+
+/** What each of a slot's atoms shows: the sign, or `(`, `−`, the digits and `)` of a number. */
+function slotTexts(value: string): string[] {
+  if (value === '+' || value === '-') return [slotText(value)];
+  const paren = value.startsWith('(');
+  return [
+    paren ? '(' : '',
+    value.includes('-') ? '\u2212' : '',
+    slotDigits(value),
+    paren ? ')' : '',
+  ];
+}
+
+/** The atom classes KaTeX gives a number's four parts. */
+const NUMBER_ATOMS = ['mopen', 'mord', 'mord', 'mclose'] as const;
+
+/**
+ * KaTeX atoms a slot's text may be drawn with (a unary minus is an `mord`; `mtight` marks script
+ * size, set by an ancestor). None of these classes has styles of its own.
+ */
+const SLOT_CLASSES = new Set(['mord', 'mopen', 'mclose', 'mbin', 'mtight']);
+const isSlotAtom = (a: Element): boolean =>
+  a.classList.length > 0 &&
+  Array.from(a.classList).every((c) => SLOT_CLASSES.has(c)) &&
+  a.childNodes.length === 1 &&
+  a.firstChild instanceof Text;
+
+/** The atom before `node` in KaTeX's HTML, skipping spacing (and across a line-break point). */
+function atomBefore(node: Element): Element | null {
+  let prev = node.previousElementSibling;
+  while (prev?.classList.contains('mspace')) prev = prev.previousElementSibling;
+  if (!prev && node.parentElement?.classList.contains('katex-base')) {
+    prev = node.parentElement.previousElementSibling?.lastElementChild ?? null;
+    while (prev?.classList.contains('mspace')) prev = prev.previousElementSibling;
+  }
+  return prev;
+}
+
 /** The math area: renders TeX with KaTeX, or patches the numbers when only they changed. */
 class MathArea {
   readonly element: HTMLElement;
   private prepared: PreparedTex | null = null;
   private tex = '';
-  /** The text node of each live number in KaTeX's HTML (what is drawn). */
-  private htmlSlots: (Text | null)[] = [];
-  /** The text node of each live number in KaTeX's MathML (what screen readers read). */
-  private mathmlSlots: Text[] | null = null;
+  /** Each live slot in KaTeX's HTML (what is drawn), or null where it could not be boxed. */
+  private htmlSlots: (HtmlSlot | null)[] = [];
+  /** The `<mn>` text of each number slot in KaTeX's MathML (what screen readers read), by slot. */
+  private mathmlSlots: Map<number, Text> | null = null;
   private annotation: Element | null = null;
   /** MathML numbers still to write, by slot; flushed when the browser is idle. */
   private pendingMath = new Map<number, string>();
+  /** A sign or parenthesis changed: the MathML is rebuilt (when idle), not patched. */
+  private mathStale = false;
   private cancelMath: (() => void) | null = null;
   renders = 0;
 
@@ -137,6 +195,7 @@ class MathArea {
     this.dropPendingMath();
     this.element.innerHTML = renderTex(next.marked);
     this.renders += 1;
+    this.element.dataset.renders = String(this.renders);
     this.prepared = next;
     this.tex = tex;
     this.index(next);
@@ -164,12 +223,25 @@ class MathArea {
   /** The panel's name for the scroll region, e.g. `Eq 3: Cross product`. */
   label = 'Equation';
 
-  /** Writes the MathML numbers now (tests and the a11y tree read them). */
+  /** Brings the MathML up to date now (tests and the a11y tree read it). */
   flush(): void {
     this.cancelMath?.();
     this.cancelMath = null;
-    const math = this.mathmlSlots;
-    if (math) for (const [i, value] of this.pendingMath) (math[i] as Text).data = value;
+    if (this.mathStale) {
+      this.mathStale = false;
+      this.pendingMath.clear();
+      const math = this.element.querySelector('.katex-mathml');
+      if (math && this.prepared) {
+        // From the marked TeX, so the tree is the one a full render gives (each slot an <mrow>).
+        math.innerHTML = renderMathml(this.prepared.marked)
+          .replace(/^<span class="katex">/, '')
+          .replace(/<\/span>$/, '');
+        this.indexMathml(this.prepared);
+      }
+      return;
+    }
+    const slots = this.mathmlSlots;
+    if (slots) for (const [i, value] of this.pendingMath) slots.get(i)!.data = value;
     this.pendingMath.clear();
     if (this.annotation) this.annotation.textContent = this.tex;
   }
@@ -182,51 +254,106 @@ class MathArea {
     this.cancelMath?.();
     this.cancelMath = null;
     this.pendingMath.clear();
+    this.mathStale = false;
   }
 
-  /** Finds the text node of each live number after a full render. */
+  /** Finds each live slot's atoms after a full render, and its MathML. */
   private index(p: PreparedTex): void {
     const root = this.element;
     this.htmlSlots = p.values.map(() => null);
-    for (const node of Array.from(root.querySelectorAll(`[${SLOT_ATTRIBUTE}]`))) {
-      const i = Number(node.getAttribute(SLOT_ATTRIBUTE));
-      // A slot is patchable when KaTeX drew the number as one text run (KaTeX may put the spacing
-      // to the next atom inside the same wrapper, as an empty sibling).
-      const runs = Array.from(node.children).filter((c) => c.textContent !== '');
-      const inner = runs.length === 1 ? runs[0] : undefined;
-      const text = inner && inner.childNodes.length === 1 ? inner.firstChild : null;
-      if (text instanceof Text && text.data === p.values[i]) this.htmlSlots[i] = text;
+    for (const wrapper of Array.from(root.querySelectorAll(`[${SLOT_ATTRIBUTE}]`))) {
+      const i = Number(wrapper.getAttribute(SLOT_ATTRIBUTE));
+      const value = p.values[i];
+      if (value === undefined) continue;
+      // KaTeX puts the spacing to the next atom inside the same wrapper: it stays where it is.
+      const atoms = Array.from(wrapper.children).filter((c) => !c.classList.contains('mspace'));
+      if (atoms.length === 0 || !atoms.every(isSlotAtom)) continue;
+      const rigid = atomBefore(wrapper)?.classList.contains('mop') ?? false;
+      const wanted = slotTexts(value);
+      if (p.kinds[i] === 'sign') {
+        if (atoms.length === 1 && atoms[0]!.textContent === wanted[0])
+          this.htmlSlots[i] = { texts: [atoms[0]!.firstChild as Text], value, rigid };
+        continue;
+      }
+      // Match KaTeX's atoms to the four parts, in order; the parts it did not draw are added empty.
+      const tight = atoms[0]!.classList.contains('mtight');
+      const parts: Element[] = [];
+      let k = 0;
+      NUMBER_ATOMS.forEach((cls, part) => {
+        const atom = atoms[k];
+        if (
+          wanted[part] !== '' &&
+          atom?.classList[0] === cls &&
+          atom.textContent === wanted[part]
+        ) {
+          parts.push(atom);
+          k += 1;
+        } else {
+          parts.push(make('span', tight ? `${cls} mtight` : cls, ''));
+        }
+      });
+      if (k !== atoms.length || parts.some((a, part) => a.textContent !== wanted[part])) continue;
+      atoms[0]!.before(...parts);
+      this.htmlSlots[i] = {
+        texts: parts.map((a) => {
+          if (!a.firstChild) a.append(document.createTextNode(''));
+          return a.firstChild as Text;
+        }),
+        value,
+        rigid,
+      };
     }
-    // In MathML every decimal number is one of ours (symbolic digits have no point), in TeX order.
+    this.indexMathml(p);
+  }
+
+  /** In MathML every decimal `<mn>` is one of ours (symbolic digits have no point), in TeX order. */
+  private indexMathml(p: PreparedTex): void {
+    const root = this.element;
     const mns = Array.from(root.querySelectorAll('.katex-mathml mn')).filter((n) =>
       n.textContent?.includes('.'),
     );
-    const texts = mns.map((n) =>
-      n.childNodes.length === 1 && n.firstChild instanceof Text ? n.firstChild : null,
+    // Only decimals: an exact `0` cannot be told from a symbolic one (`p_0`) in MathML.
+    const numbers = p.kinds.flatMap((kind, i) =>
+      kind === 'number' && p.values[i]!.includes('.') ? [i] : [],
     );
-    this.mathmlSlots =
-      texts.length === p.values.length &&
-      texts.every((t, i) => t !== null && t.data === p.values[i])
-        ? (texts as Text[])
-        : null;
+    const slots = new Map<number, Text>();
+    if (mns.length === numbers.length) {
+      numbers.forEach((slot, k) => {
+        const mn = mns[k]!;
+        if (mn.childNodes.length === 1 && mn.firstChild instanceof Text)
+          if (mn.firstChild.data === slotDigits(p.values[slot]!)) slots.set(slot, mn.firstChild);
+      });
+    }
+    this.mathmlSlots = slots.size === numbers.length ? slots : null;
     this.annotation = root.querySelector('.katex-mathml annotation');
     // Copying from the MathML annotation should give the clean TeX, not the slot markers.
     if (this.annotation) this.annotation.textContent = this.tex;
   }
 
   /**
-   * Rewrites the changed numbers in place. The drawn HTML changes now; the MathML follows when
-   * the browser is idle, so a slider drag pays for one tree, and screen readers (which read
-   * after the drag) still get the current numbers.
+   * Rewrites the changed slots in place. The drawn HTML changes now; the MathML follows when the
+   * browser is idle, so a slider drag pays for one tree, and screen readers (which read after the
+   * drag) still get the current numbers.
    */
   private patch(prev: PreparedTex, next: PreparedTex): boolean {
     const changed = changedSlots(prev, next);
-    if (!this.mathmlSlots) return false;
-    for (const i of changed) if (!this.htmlSlots[i]) return false;
     for (const i of changed) {
-      const value = next.values[i] as string;
-      (this.htmlSlots[i] as Text).data = value;
-      this.pendingMath.set(i, value);
+      const slot = this.htmlSlots[i];
+      if (!slot) return false;
+      if (slot.rigid && slotForm(slot.value) !== slotForm(next.values[i]!)) return false;
+    }
+    for (const i of changed) {
+      const slot = this.htmlSlots[i]!;
+      const value = next.values[i]!;
+      slotTexts(value).forEach((text, part) => {
+        const node = slot.texts[part]!;
+        if (node.data !== text) node.data = text;
+      });
+      const mn = this.mathmlSlots?.get(i);
+      if (next.kinds[i] === 'number' && mn && slotForm(value) === slotForm(slot.value))
+        this.pendingMath.set(i, slotDigits(value));
+      else this.mathStale = true;
+      slot.value = value;
     }
     if (!this.cancelMath) {
       this.cancelMath = whenIdle(() => {

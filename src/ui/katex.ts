@@ -38,3 +38,11 @@ export function renderTexInto(
 export function assertTex(tex: string): void {
   katex.renderToString(tex, { ...BASE, throwOnError: true, displayMode: true });
 }
+
+/**
+ * KaTeX's MathML alone for `tex` (display style unless `inline`): the `<math>` element's markup,
+ * for a panel whose drawn HTML was updated in place and whose screen-reader tree must follow.
+ */
+export function renderMathml(tex: string, options: { inline?: boolean } = {}): string {
+  return katex.renderToString(tex, { ...BASE, output: 'mathml', displayMode: !options.inline });
+}

@@ -26,38 +26,74 @@ export function checkLine(check: Check): CheckLine {
 }
 
 /**
- * A decimal number the formatter wrote (`0.500`, `12.3`), not part of a TeX dimension (`0.5em`).
- * Symbolic digits (`x_1`, `^2`, `\tfrac{\alpha}{2}`) have no decimal point and are never matched.
+ * A live number as the formatter writes it: `0.500`, `-0.500` or, in parentheses, `(-0.500)`, never
+ * part of a TeX dimension (`0.5em`). Its sign and parentheses belong to the slot, so a number that
+ * changes sign while a slider moves is still an in-place update. Symbolic digits (`x_1`, `^2`,
+ * `\tfrac{\alpha}{2}`) have no decimal point and are never matched; parentheses after a letter
+ * are a function's (`\arccos(-0.5)`), so only the number inside them is the slot.
  */
-const NUMBER = /(?<![\w.\\])\d+\.\d+(?![\d.]|\s*(?:em|ex|pt|mu|px|cm|mm|in)\b)/g;
+const NUMBER =
+  /(?<![\w.\\])(?:\((?:-?\d+\.\d+|0)\)|-?\d+\.\d+)(?![\d.]|\s*(?:em|ex|pt|mu|px|cm|mm|in)\b)/;
+/** The sign of a later term of a sum, ` + 0.500` or ` - 0.500` (formatter `term()`). */
+const SIGN = /(?<= )[+-](?= \d+\.\d+)/;
+/**
+ * The formatter's exact zero, `0` (it never writes `0.000`): a number that passes through zero is
+ * still a slot. Digits after a letter, `_`, `^` or another digit are symbolic (`p_0`, `q_{0}`, `10`).
+ */
+const ZERO = /(?<![\w.\\^])(?<!_\{)0(?![\w.])/;
+const SLOT = new RegExp(`${NUMBER.source}|${SIGN.source}|${ZERO.source}`, 'g');
 
-/** Attribute that tags a live number in KaTeX's HTML (`\htmlData{qn=3}{…}` gives `data-qn="3"`). */
+/** Attribute that tags a live slot in KaTeX's HTML (`\htmlData{qn=3}{…}` gives `data-qn="3"`). */
 export const SLOT_ATTRIBUTE = 'data-qn';
 
+/** A number (with its sign and parentheses), or the sign between two terms. */
+export type SlotKind = 'number' | 'sign';
+
 export interface PreparedTex {
-  /** The TeX with every live number replaced by `#`: equal shapes differ only in their numbers. */
+  /** The TeX with every slot replaced by `#`: equal shapes differ only in their numbers and signs. */
   readonly shape: string;
-  /** The live numbers, in TeX order. */
+  /** Each slot's TeX, in TeX order: `0.500`, `-0.120`, `(-0.300)`, `+`, `-`. */
   readonly values: readonly string[];
-  /** The TeX with each live number wrapped in `\htmlData{qn=<index>}{…}`, for rendering. */
+  readonly kinds: readonly SlotKind[];
+  /** The TeX with each slot wrapped in `\htmlData{qn=<index>}{…}`, for rendering. */
   readonly marked: string;
 }
 
 export function prepareTex(tex: string): PreparedTex {
   const values: string[] = [];
-  const marked = tex.replace(NUMBER, (m) => {
+  const kinds: SlotKind[] = [];
+  const marked = tex.replace(SLOT, (m) => {
     const i = values.length;
     values.push(m);
+    kinds.push(m === '+' || m === '-' ? 'sign' : 'number');
     return `\\htmlData{qn=${i}}{${m}}`;
   });
-  const shape = tex.replace(NUMBER, '#');
-  return { shape, values, marked };
+  const shape = tex.replace(SLOT, '#');
+  return { shape, values, kinds, marked };
 }
 
-/** Indices of the numbers that differ between two prepared forms of the same shape. */
+/** Indices of the slots that differ between two prepared forms of the same shape. */
 export function changedSlots(previous: PreparedTex, next: PreparedTex): number[] {
   const out: number[] = [];
   for (let i = 0; i < next.values.length; i++)
     if (previous.values[i] !== next.values[i]) out.push(i);
   return out;
+}
+
+/** What KaTeX draws for a slot's TeX: math-mode `-` is the minus sign U+2212. */
+export function slotText(value: string): string {
+  return value.replace(/-/g, '\u2212');
+}
+
+/**
+ * A slot's signs and parentheses without its digits (``, `-`, `(-)`, `+`). KaTeX's MathML spells
+ * those out as separate elements, so a change here means new MathML, not new text in an `<mn>`.
+ */
+export function slotForm(value: string): string {
+  return value.replace(/[\d.]/g, '');
+}
+
+/** The digits of a number slot, what its MathML `<mn>` holds: `(-0.300)` gives `0.300`. */
+export function slotDigits(value: string): string {
+  return value.replace(/[^\d.]/g, '');
 }

@@ -4,7 +4,7 @@
  * entry with working links, and KaTeX stays off the home page.
  */
 import { ERRATA, deepLink } from '../../src/equations/errata';
-import { expect, openLesson, test } from './fixtures';
+import { expect, openLesson, settledHash, test } from './fixtures';
 
 const VERMILLION = 'rgb(213, 94, 0)';
 
@@ -26,6 +26,43 @@ test.describe('equation panels', () => {
     await expect(panel.locator('.eqp-check')).toHaveText(/^✓ holds/);
     // The screen-reader MathML follows too (it is written when the browser is idle).
     await expect(panel.locator('.katex-mathml').first()).toContainText('6.00');
+  });
+
+  test('a panel updated in place through sign changes looks exactly like the same state rendered afresh', async ({
+    page,
+    browser,
+  }) => {
+    await openLesson(page, 'cross-product', { query: 'q=1,2,3&r=-2,1,0.5' });
+    const math = (p: typeof page) =>
+      p.locator('.lesson-text .eqp[data-eq="eq3"] .eqp-math').first();
+    await expect(math(page)).toContainText('5.00k');
+    const renders = await math(page).getAttribute('data-renders');
+    // x1 = −5: x1 turns into the factor (−5.00), and the k term x1 y2 − x2 y1 = −5 + 4 = −1 turns
+    // its sign, so its "+" becomes "−".
+    await page.locator('input[name="q-x"]').fill('-5');
+    await expect(math(page).locator('.katex-html')).toContainText('(−5.00)');
+    await expect(math(page).locator('.katex-html')).toContainText('−3.50j−1.00k');
+    expect(await math(page).getAttribute('data-renders')).toBe(renders);
+
+    const fresh = await browser.newPage({ viewport: page.viewportSize()! });
+    await fresh.goto(`./${await settledHash(page)}`);
+    await expect(fresh.locator('article[data-lesson="cross-product"]')).toHaveAttribute(
+      'data-ready',
+      'true',
+    );
+    await expect(math(fresh).locator('.katex-html')).toContainText('−3.50j−1.00k');
+    const shot = async (p: typeof page) => {
+      await p.evaluate(() => document.fonts.ready);
+      return math(p).locator('.katex-display').screenshot({ animations: 'disabled' });
+    };
+    expect((await shot(page)).equals(await shot(fresh))).toBe(true);
+    // The screen-reader MathML is rebuilt when the browser is idle, to the same tree.
+    const mathml = (p: typeof page) =>
+      math(p)
+        .locator('.katex-mathml')
+        .evaluate((e) => e.innerHTML);
+    await expect.poll(() => mathml(page)).toBe(await mathml(fresh));
+    await fresh.close();
   });
 
   test('"Show as printed" renders the paper’s Eq 3 with the same numbers and a failing residual (E6)', async ({

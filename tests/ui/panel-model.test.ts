@@ -1,7 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { checkResidual, eq3, notApplicable } from '../../src/equations';
 import { vec3 } from '../../src/math';
-import { changedSlots, checkLine, prepareTex } from '../../src/ui/panel-model';
+import {
+  changedSlots,
+  checkLine,
+  prepareTex,
+  slotDigits,
+  slotForm,
+  slotText,
+} from '../../src/ui/panel-model';
 
 describe('the check line', () => {
   it('reads "✓ holds (|lhs − rhs| = 2.2e−16)" for a residual of one ulp', () => {
@@ -26,14 +33,28 @@ describe('the check line', () => {
 });
 
 describe('number slots', () => {
-  it('mark the formatter’s decimals and nothing symbolic', () => {
+  it('mark the formatter’s numbers with their signs and parentheses, and nothing symbolic', () => {
     const p = prepareTex(
-      'x_1 x_2 + 0.500 \\cdot (-12.3) = \\tfrac{1}{2}^{2} \\hspace{0.5em} 1.00\\mathbf{k}',
+      'x_1 x_2 + 0.500 \\cdot (-12.3) = \\tfrac{1}{2}^{2} \\hspace{0.5em} 1.00\\mathbf{k} - 2.50\\mathbf{i} = -0.120 + \\arccos(-0.866)',
     );
-    expect(p.values).toEqual(['0.500', '12.3', '1.00']);
-    expect(p.marked).toContain('\\htmlData{qn=0}{0.500}');
-    expect(p.marked).toContain('\\htmlData{qn=1}{12.3}');
+    expect(p.values).toEqual(['+', '0.500', '(-12.3)', '1.00', '-', '2.50', '-0.120', '-0.866']);
+    expect(p.kinds).toEqual([
+      'sign',
+      'number',
+      'number',
+      'number',
+      'sign',
+      'number',
+      'number',
+      'number',
+    ]);
+    expect(p.marked).toContain('\\htmlData{qn=1}{0.500}');
+    expect(p.marked).toContain('\\htmlData{qn=2}{(-12.3)}');
+    expect(p.marked).toContain('\\htmlData{qn=4}{-} \\htmlData{qn=5}{2.50}');
+    // A function's own parentheses stay outside the slot.
+    expect(p.marked).toContain('\\arccos(\\htmlData{qn=7}{-0.866})');
     expect(p.marked).toContain('\\hspace{0.5em}');
+    expect(p.marked).toContain('\\tfrac{1}{2}^{2}');
   });
 
   it('give two views of an equation the same shape when only their numbers differ', () => {
@@ -44,9 +65,37 @@ describe('number slots', () => {
     expect(changedSlots(a, a)).toEqual([]);
   });
 
-  it('give a different shape when a sign flips, so the panel renders afresh', () => {
-    const a = prepareTex(eq3(vec3(1, 2, 3), vec3(0.4, 0.5, 0.6)).substituted);
-    const b = prepareTex(eq3(vec3(-1, 2, 3), vec3(0.4, 0.5, 0.6)).substituted);
+  it('keep the shape when signs flip, so a slider dragged through zero updates in place', () => {
+    const a = prepareTex(eq3(vec3(1, 2, 3), vec3(-2, 1, 0.5)).substituted);
+    const b = prepareTex(eq3(vec3(-5, 2, 3), vec3(-2, 1, 0.5)).substituted);
+    expect(b.shape).toBe(a.shape);
+    const changed = changedSlots(a, b).map((i) => [a.values[i], b.values[i]]);
+    expect(changed).toContainEqual(['1.00', '(-5.00)']);
+    expect(changed).toContainEqual(['+', '-']);
+  });
+
+  it('keep the shape when a number becomes the formatter’s exact 0', () => {
+    const a = prepareTex(eq3(vec3(1, 2, 3), vec3(-2, 1, 0.5)).substituted);
+    const b = prepareTex(eq3(vec3(0, 2, 3), vec3(-2, 1, 0.5)).substituted);
+    expect(b.shape).toBe(a.shape);
+    expect(prepareTex('p_0 + q_{0} + 10^{-4} = 0').values).toEqual(['0']);
+  });
+
+  it('change the shape when the structure changes (a number needs scientific notation)', () => {
+    const a = prepareTex(eq3(vec3(1, 2, 3), vec3(-2, 1, 0.5)).substituted);
+    const b = prepareTex(eq3(vec3(1e-5, 2, 3), vec3(-2, 1, 0.5)).substituted);
     expect(b.shape).not.toBe(a.shape);
+  });
+
+  it('draw TeX minus signs as U+2212, as KaTeX does', () => {
+    expect(slotText('(-0.300)')).toBe('(\u22120.300)');
+    expect(slotText('-')).toBe('\u2212');
+  });
+
+  it('split a slot into its form, which MathML spells out, and its digits, an <mn>', () => {
+    expect(slotForm('(-0.300)')).toBe('(-)');
+    expect(slotForm('0.300')).toBe('');
+    expect(slotForm('+')).toBe('+');
+    expect(slotDigits('(-0.300)')).toBe('0.300');
   });
 });
