@@ -3,7 +3,9 @@
  * after one control change (target: p95 ≤ 2 ms). Builds bench/equations/ with Vite, serves it,
  * and drives each scenario in the system Chromium.
  *
- * Usage: node bench/equations/run.mjs [--iterations 600] [--shots <dir>]
+ * Usage: node bench/equations/run.mjs [--iterations 600] [--repeat 3] [--shots <dir>]
+ *   --repeat N     measures each scenario N times on a fresh page and reports the median run's
+ *                  figures (a busy 2-core machine moves single runs by ±30%), with the p95 range.
  *   --shots <dir>  also writes gallery screenshots (symbolic, substituted, as printed) to <dir>.
  *   BENCH_QUERY=&nolayout=1 leaves out the forced style and layout (to split JS from layout cost).
  */
@@ -22,6 +24,7 @@ const arg = (name, fallback) => {
   return i >= 0 ? process.argv[i + 1] : fallback;
 };
 const iterations = Number(arg('iterations', '600'));
+const repeat = Math.max(1, Number(arg('repeat', '3')));
 const shots = arg('shots', '');
 
 await build({
@@ -110,21 +113,35 @@ async function measure(scenario) {
   };
 }
 
+const median = (values) => quantile(values, 0.5);
 const rows = [];
-for (const scenario of ['cross-product', 'euler-matrices', 'matrices', 'slerp'])
-  rows.push(await measure(scenario));
+for (const scenario of ['cross-product', 'euler-matrices', 'matrices', 'slerp']) {
+  const runs = [];
+  for (let r = 0; r < repeat; r++) runs.push(await measure(scenario));
+  const pick = (key) => median(runs.map((run) => run[key]));
+  rows.push({
+    ...runs[0],
+    renders: pick('renders'),
+    cpu50: pick('cpu50'),
+    cpu95: pick('cpu95'),
+    wall50: pick('wall50'),
+    wall95: pick('wall95'),
+    cpu95min: Math.min(...runs.map((run) => run.cpu95)),
+    cpu95max: Math.max(...runs.map((run) => run.cpu95)),
+  });
+}
 
 const load = (await import('node:os')).loadavg()[0];
 console.log(
-  `Equation panels: main-thread cost of one control change, ${iterations} changes per scenario (Chromium ${browser.version()}, load average ${load.toFixed(1)})`,
+  `Equation panels: main-thread cost of one control change, ${iterations} changes per scenario, median of ${repeat} runs (Chromium ${browser.version()}, load average ${load.toFixed(1)})`,
 );
 console.log(
-  'scenario         panels  full renders   CPU p50   CPU p95   wall p50   wall p95   CPU p95 ≤ 2 ms',
+  'scenario         panels  full renders   CPU p50   CPU p95   (p95 range)     wall p50   wall p95   CPU p95 ≤ 2 ms',
 );
 for (const r of rows) {
   const f = (x) => x.toFixed(3).padStart(8);
   console.log(
-    `${r.scenario.padEnd(15)}  ${String(r.panels).padStart(6)}  ${`${r.renders}/${r.updates * r.panels}`.padStart(12)}  ${f(r.cpu50)}  ${f(r.cpu95)}  ${f(r.wall50)}   ${f(r.wall95)}   ${r.cpu95 <= 2 ? 'ok' : 'OVER'}`,
+    `${r.scenario.padEnd(15)}  ${String(r.panels).padStart(6)}  ${`${r.renders}/${r.updates * r.panels}`.padStart(12)}  ${f(r.cpu50)}  ${f(r.cpu95)}  ${`${r.cpu95min.toFixed(2)}–${r.cpu95max.toFixed(2)}`.padStart(12)}  ${f(r.wall50)}   ${f(r.wall95)}   ${r.cpu95 <= 2 ? 'ok' : 'OVER'}`,
   );
 }
 console.log(

@@ -190,6 +190,7 @@ class MathArea {
     if (prev && prev.shape === next.shape && this.patch(prev, next)) {
       this.prepared = next;
       this.tex = tex;
+      this.checkScroll();
       return;
     }
     this.dropPendingMath();
@@ -199,13 +200,26 @@ class MathArea {
     this.prepared = next;
     this.tex = tex;
     this.index(next);
-    this.keyboardScroll();
+    this.checkScroll();
+  }
+
+  private scrollCheck = 0;
+  /**
+   * Runs {@link keyboardScroll} in the next animation frame, after every change to the equation:
+   * by then the DOM is final, and the frame lays it out once, instead of once here and again later.
+   */
+  checkScroll(): void {
+    if (this.scrollCheck || typeof requestAnimationFrame !== 'function') return;
+    this.scrollCheck = requestAnimationFrame(() => {
+      this.scrollCheck = 0;
+      this.keyboardScroll();
+    });
   }
 
   /**
    * An equation wider than its panel scrolls sideways; a scrollable region must be reachable with
    * the keyboard (WCAG 2.1.1, axe `scrollable-region-focusable`), so it joins the tab order only
-   * while it overflows. Checked after full renders only, to keep number patches cheap.
+   * while it overflows. Checked in the frame after each change, and when the fonts load.
    */
   keyboardScroll(): void {
     const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
@@ -248,6 +262,8 @@ class MathArea {
 
   dispose(): void {
     this.dropPendingMath();
+    if (this.scrollCheck) cancelAnimationFrame(this.scrollCheck);
+    this.scrollCheck = 0;
   }
 
   private dropPendingMath(): void {
@@ -425,7 +441,7 @@ export function createEquationPanel(
 
   root.append(head, math.element, check, notes, erratum, status);
   // KaTeX's fonts change the equation's width once they load.
-  void document.fonts?.ready.then(() => math.keyboardScroll());
+  void document.fonts?.ready.then(() => math.checkScroll());
   host.append(root);
 
   let lastCheck = '';
