@@ -203,17 +203,25 @@ class MathArea {
     this.checkScroll();
   }
 
-  private scrollCheck = 0;
+  private scrollCheck: (() => void) | null = null;
   /**
-   * Runs {@link keyboardScroll} in the next animation frame, after every change to the equation:
-   * by then the DOM is final, and the frame lays it out once, instead of once here and again later.
+   * Runs {@link keyboardScroll} just after the next frame, after every change to the equation: the
+   * frame has laid the page out by then, so reading the widths costs nothing, where reading them
+   * now (or in requestAnimationFrame, before the frame's layout) would force an extra layout.
    */
   checkScroll(): void {
     if (this.scrollCheck || typeof requestAnimationFrame !== 'function') return;
-    this.scrollCheck = requestAnimationFrame(() => {
-      this.scrollCheck = 0;
-      this.keyboardScroll();
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const frame = requestAnimationFrame(() => {
+      timer = setTimeout(() => {
+        this.scrollCheck = null;
+        this.keyboardScroll();
+      }, 0);
     });
+    this.scrollCheck = () => {
+      cancelAnimationFrame(frame);
+      if (timer !== undefined) clearTimeout(timer);
+    };
   }
 
   /**
@@ -262,8 +270,8 @@ class MathArea {
 
   dispose(): void {
     this.dropPendingMath();
-    if (this.scrollCheck) cancelAnimationFrame(this.scrollCheck);
-    this.scrollCheck = 0;
+    this.scrollCheck?.();
+    this.scrollCheck = null;
   }
 
   private dropPendingMath(): void {
