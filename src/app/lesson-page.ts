@@ -118,9 +118,27 @@ export function mountLessonPage(
       ),
     );
   } else {
+    // The reading column comes first in the page, so keyboard users get a way past it.
+    const skip = el('a', {
+      className: 'skip-link',
+      attrs: { href: '#content' },
+      text: 'Skip to the controls',
+    });
+    skip.addEventListener('click', (event) => {
+      event.preventDefault();
+      const first = controls.querySelector<HTMLElement>(
+        'input:not([disabled]), select:not([disabled]), button:not([disabled]), textarea, [tabindex="0"]',
+      );
+      if (first) first.focus();
+      else {
+        controls.tabIndex = -1;
+        controls.focus();
+      }
+    });
     const header = el(
       'header',
       { className: 'lesson-header' },
+      skip,
       el('p', {
         className: 'lesson-kicker',
         text: `Lesson ${index + 1} of ${lessons.length} · Paper ${entry.section}`,

@@ -62,6 +62,7 @@ export const LESSON_PARAMS: Readonly<Record<LessonId, Readonly<Record<string, st
     phi: 'φ in degrees (§3.2)',
     theta2: 'θ in degrees (§3.2)',
     psi: 'ψ in degrees (§3.2)',
+    neg: '1 to turn the model by −q instead of q (§3.3.4)',
   },
   gimbal: { alpha: 'α in degrees', beta: 'β in degrees', gamma: 'γ in degrees' },
   slerp: { q0: 'quaternion w,x,y,z', q1: 'quaternion w,x,y,z', t: 't in [0, 1]' },
@@ -214,7 +215,8 @@ export const ERRATA: readonly ErratumEntry[] = [
     link: {
       lesson: 'rotation-proof',
       params: { theta: '30', u: '0,0,1', q: '1,0,0', case: '2' },
-      equation: 'thm222',
+      equation: 'case2',
+      printed: true,
     },
   },
   {
@@ -227,7 +229,8 @@ export const ERRATA: readonly ErratumEntry[] = [
     link: {
       lesson: 'rotation-proof',
       params: { theta: '30', u: '0,0,1', q: '1,1,1', case: '3' },
-      equation: 'thm222',
+      equation: 'case3',
+      printed: true,
     },
   },
   {
@@ -287,7 +290,7 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\text{a rotation matrix has “no unambiguous inverse”}`,
     correct: T`R^{-1} = R^{\mathsf{T}}`,
     why: 'A rotation matrix is orthogonal, so its inverse is its transpose, unique and cheap.',
-    link: { lesson: 'euler-matrices', params: { theta: '30' }, equation: 's31-rz' },
+    link: { lesson: 'euler-matrices', params: { theta: '30' }, equation: 's33-inverse' },
   },
   {
     id: 'P6',
@@ -323,9 +326,10 @@ export const ERRATA: readonly ErratumEntry[] = [
     correct: T`-\mathbf{q} \text{ is the same rotation: } 2\pi - \theta \text{ about } -\mathbf{u}`,
     why: '(−q) v (−q)* = q v q*, so −q turns every vector exactly as q does.',
     link: {
-      lesson: 'rotation-proof',
-      params: { theta: '200', u: '0,0,1', q: '1,0,0' },
-      equation: 'thm222',
+      lesson: 'euler-matrices',
+      params: { neg: '1' },
+      equation: 's33-neg',
+      printed: true,
     },
   },
   {

@@ -86,6 +86,25 @@ for (const [index, lesson] of LESSONS.entries()) {
       await context.close();
     });
 
+    test('a “Skip to the controls” link near the top takes keyboard users to the first control', async ({
+      page,
+    }) => {
+      await openLesson(page, lesson.id);
+      await page.locator('body').focus();
+      const skip = page.getByRole('link', { name: 'Skip to the controls' });
+      let reached = false;
+      for (let i = 0; i < 8 && !reached; i += 1) {
+        await page.keyboard.press('Tab');
+        reached = await skip.evaluate((el) => el === document.activeElement);
+      }
+      expect(reached, 'the skip link is among the first few Tab stops').toBe(true);
+      await expect(skip).toBeInViewport();
+      await page.keyboard.press('Enter');
+      const focusedInControls = () =>
+        page.evaluate(() => !!document.activeElement?.closest('.lesson-controls'));
+      await expect.poll(focusedInControls).toBe(true);
+    });
+
     test('every control is reachable with the keyboard and a slider moves with the arrow keys', async ({
       page,
     }) => {

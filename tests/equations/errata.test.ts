@@ -21,7 +21,19 @@ import {
   type Imaginary,
 } from '../../src/equations';
 import { quat, vec3 } from '../../src/math';
+import { case2View, case3View } from '../../src/lessons/rotation-proof/equations';
+import {
+  DEFAULT_STATE as PROOF_DEFAULT,
+  schema as proofSchema,
+} from '../../src/lessons/rotation-proof/state';
+import { negativeView } from '../../src/lessons/euler-matrices/equations';
+import {
+  rotationOf,
+  schema as eulerSchema,
+  type EulerState,
+} from '../../src/lessons/euler-matrices/state';
 import { assertTex } from '../../src/ui/katex';
+import { readParams } from '../../src/ui/url-state';
 
 const errataMd = readFileSync(new URL('../fixtures/ERRATA.md', import.meta.url), 'utf8');
 const section = (title: string) => {
@@ -64,6 +76,15 @@ function linkedView(equation: string, p: Readonly<Record<string, string>>): Equa
       return taitBryanR(deg(p.alpha), deg(p.beta), deg(p.gamma));
     case 's41-lock':
       return lockedR(deg(p.alpha), deg(p.gamma));
+    case 'case2':
+    case 'case3': {
+      const proof = { ...PROOF_DEFAULT, ...readParams(proofSchema, new URLSearchParams(p)).values };
+      return equation === 'case2' ? case2View(proof) : case3View(proof);
+    }
+    case 's33-neg': {
+      const euler = readParams(eulerSchema, new URLSearchParams(p)).values as EulerState;
+      return negativeView(rotationOf(euler));
+    }
     default:
       throw new Error(`no builder mapped for ${equation}`);
   }
@@ -149,9 +170,12 @@ describe('the errata data', () => {
       'E2',
       'E3',
       'E6',
+      'T3',
+      'T4',
       'E7',
       'E8',
       'E9',
+      'E12',
       'E10',
       'E11',
     ]);
