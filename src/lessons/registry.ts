@@ -101,7 +101,7 @@ export const lessons: readonly LessonEntry[] = [
     title: 'Slerp vs lerp',
     section: '§4.2.1',
     summary:
-      'Interpolate between two orientations and compare the trails: slerp moves at a constant speed along the great arc, lerp cuts the corner and speeds up in the middle.',
+      'Interpolate between two orientations and compare the trails: slerp turns at a constant speed along the shortest arc, nlerp takes the same arc at an uneven speed, plain lerp shrinks the vector, and Euler angles leave the arc.',
     preview: svg(
       `<path d="M28 80 A60 60 0 0 1 132 80" stroke="#D55E00" stroke-width="3"/>` +
         `<path d="M28 80 L132 80" stroke="#777777" stroke-width="3" stroke-dasharray="6 5"/>` +

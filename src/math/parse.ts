@@ -13,9 +13,8 @@ function fail(text: string, why?: string): ParseResult {
   const shown = text.length > 40 ? `${text.slice(0, 37)}...` : text;
   return {
     ok: false,
-    error: why
-      ? `"${shown}" is not a quaternion: ${why}`
-      : `"${shown}" is not a quaternion: ${HINT}`,
+    // A full sentence: the field shows "Still using …" after it.
+    error: `"${shown}" is not a quaternion: ${why ?? HINT}.`,
   };
 }
 

@@ -5,6 +5,7 @@
  */
 import { quatPlain as quatText } from '../equations';
 import { parseQuaternion, type Quat } from '../math';
+import './quat-field.css';
 
 export interface QuatFieldOptions {
   readonly label: string;

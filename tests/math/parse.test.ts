@@ -37,7 +37,7 @@ describe('parseQuaternion', () => {
 
   it('explains what is wrong in words a student understands', () => {
     expect(error('2x + 3')).toBe(
-      '"2x + 3" is not a quaternion: use a + bi + cj + dk (e.g. 1 + 2i - 3j + 4k) or four numbers [w, x, y, z]',
+      '"2x + 3" is not a quaternion: use a + bi + cj + dk (e.g. 1 + 2i - 3j + 4k) or four numbers [w, x, y, z].',
     );
     expect(error('')).toMatch(/^Enter a quaternion/);
     expect(error('[1, 2, 3]')).toMatch(/four numbers \[w, x, y, z\] are needed, but 3 were given/);
