@@ -54,6 +54,8 @@ import {
 import './slerp.css';
 
 const DEG = Math.PI / 180;
+/** The t slider's step. */
+const T_STEP = 0.001;
 /** Seconds for t to run from 0 to 1 while playing: slow enough to watch the speeds differ. */
 const PLAY_SECONDS = 4;
 
@@ -194,7 +196,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     label: 't',
     min: 0,
     max: 1,
-    step: 0.001,
+    step: T_STEP,
     value: state.t,
     format: (v) => v.toFixed(3),
     name: 't',
@@ -737,7 +739,11 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     stopPlay = null;
     playButton.textContent = '▶ Play';
     playButton.setAttribute('aria-pressed', 'false');
-    renderNumbers();
+    // Stop on a step of the t slider, so that the slider, the numbers and the link agree.
+    state = { ...state, t: Math.round(state.t / T_STEP) * T_STEP };
+    tSlider.set(state.t);
+    renderT();
+    stage.requestRender();
     url.write(schema, toUrl(state));
   }
 
