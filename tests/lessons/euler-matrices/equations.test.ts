@@ -191,8 +191,8 @@ describe('the euler-matrices panels', () => {
 describe('the errata page’s deep links into euler-matrices', () => {
   const links = ERRATA.filter((e) => e.link.lesson === 'euler-matrices');
 
-  it('exist for E7, E8, E9, P5 and E13', () => {
-    expect(links.map((e) => e.id).sort()).toEqual(['E13', 'E7', 'E8', 'E9', 'P5'].sort());
+  it('exist for E7, E8, E9, E12, P5 and E13', () => {
+    expect(links.map((e) => e.id).sort()).toEqual(['E12', 'E13', 'E7', 'E8', 'E9', 'P5'].sort());
   });
 
   for (const entry of links) {
