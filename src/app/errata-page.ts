@@ -168,7 +168,7 @@ export function mountErrata(host: HTMLElement): { dispose(): void } {
     }),
     el('p', {
       className: 'errata-intro',
-      text: `Turner (2017) has about 25 misprints and mistakes. Each was checked numerically against an independent implementation. The lessons show the correct form, say what the paper printed, and prove the correction live; every link below opens a lesson on numbers where the difference shows. In the paper's order: ${counts.wrong} errors, ${counts.typo} typos, ${counts.precondition} statements that need a precondition, and ${counts.matlab} notes on the MATLAB example.`,
+      text: `Turner (2017) has ${counts.wrong} mistakes and ${counts.typo} typos, and ${counts.precondition} of its statements hold only under a condition it does not state; ${counts.matlab} more notes are about its MATLAB example. All ${ERRATA.length} are listed here in the paper's order, each checked numerically against an independent implementation. The lessons show the correct form, say what the paper printed, and prove the correction live; every link below opens a lesson on numbers where the difference shows.`,
     }),
   );
   const list = el('div', { className: 'errata-list' });

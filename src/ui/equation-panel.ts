@@ -231,6 +231,9 @@ class MathArea {
    */
   keyboardScroll(): void {
     const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
+    // Overlay scrollbars (phones, macOS) show nothing until touched: say that the equation goes on.
+    this.element.dataset.overflows = String(overflows);
+    if (this.hint) this.hint.hidden = !overflows;
     if (overflows) {
       this.element.tabIndex = 0;
       this.element.setAttribute('role', 'region');
@@ -244,6 +247,8 @@ class MathArea {
 
   /** The panel's name for the scroll region, e.g. `Eq 3: Cross product`. */
   label = 'Equation';
+  /** A line under the equation, shown while it is wider than the panel. */
+  hint: HTMLElement | null = null;
 
   /** Brings the MathML up to date now (tests and the a11y tree read it). */
   flush(): void {
@@ -437,6 +442,9 @@ export function createEquationPanel(
 
   const math = new MathArea('eqp-math');
   math.label = `${view.label}: ${view.title}`;
+  math.hint = make('p', 'eqp-scroll-hint', 'The equation goes on: scroll it sideways →');
+  math.hint.setAttribute('aria-hidden', 'true');
+  math.hint.hidden = true;
   const check = make('p', 'eqp-check');
   const status = make('span', 'eqp-sr');
   status.setAttribute('role', 'status');
@@ -447,7 +455,7 @@ export function createEquationPanel(
   printedButton.classList.add('eqp-printed-toggle');
   erratum.append(erratumText, printedButton);
 
-  root.append(head, math.element, check, notes, erratum, status);
+  root.append(head, math.element, math.hint, check, notes, erratum, status);
   // KaTeX's fonts change the equation's width once they load.
   void document.fonts?.ready.then(() => math.checkScroll());
   host.append(root);
@@ -747,8 +755,13 @@ export function mountEquationPanels<S>(
     const target = byId.get(link.eq);
     if (target) {
       target.element.classList.add('is-linked');
-      // After layout, so that the shell's own scroll-to-top on navigation has happened.
-      requestAnimationFrame(() => target.element.scrollIntoView({ block: 'center' }));
+      // After layout, so that the shell's own scroll-to-top on navigation has happened. Focus
+      // follows, so that a keyboard user goes on from the linked panel, not from the top.
+      requestAnimationFrame(() => {
+        target.element.tabIndex = -1;
+        target.element.focus({ preventScroll: true });
+        target.element.scrollIntoView({ block: 'center' });
+      });
     }
   }
 

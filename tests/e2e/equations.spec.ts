@@ -115,6 +115,8 @@ test.describe('equation panels', () => {
     const panel = page.locator('.lesson-text .eqp[data-eq="eq3"]').first();
     await expect(panel).toHaveClass(/is-printed/);
     await expect(panel.locator('.eqp-check')).toHaveText('✗ fails by 2.0');
+    // Focus is on the linked panel, so the next Tab goes on from there.
+    await expect(panel).toBeFocused();
   });
 });
 

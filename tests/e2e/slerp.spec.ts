@@ -194,4 +194,14 @@ test.describe('slerp lesson', () => {
     expect(python).toContain('iterations = 7');
     expect(python).toContain('q1 = quatnormalize([0, 0, 1, 0])');
   });
+
+  test('"Show the exported code" shows the MATLAB export for the loop on screen before any copy', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp', { query: 'n=5' });
+    await page.locator('.slerp-export-details summary').click();
+    const code = page.locator('.slerp-export-code');
+    await expect(code).toContainText('iterations = 5;');
+    await expect(code).toContainText('quatrotate');
+  });
 });

@@ -178,7 +178,9 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
   const exportSummary = el('summary', undefined, 'Show the exported code');
   const exportPre = el('pre', 'slerp-export-code');
   exportDetails.append(exportSummary, exportPre);
+  let exportLabel = 'MATLAB';
   const copy = async (label: string, text: string): Promise<void> => {
+    exportLabel = label;
     exportPre.textContent = text;
     exportPre.dataset.language = label;
     const lines = text.split('\n').length;
@@ -206,6 +208,14 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
   );
   copyPython.dataset.testid = 'copy-python';
   exportsRow.append(copyMatlab, copyPython);
+  // Opened before any copy, the box shows the MATLAB export; after one, the last language copied.
+  // Either way it is made now, for the iterations and switches on screen.
+  exportDetails.addEventListener('toggle', () => {
+    if (!exportDetails.open) return;
+    exportPre.textContent =
+      exportLabel === 'MATLAB' ? matlabExport(exportOptions()) : pythonExport(exportOptions());
+    exportPre.dataset.language = exportLabel;
+  });
 
   section.append(controls, layout, exportsRow, copyStatus, exportDetails);
 
