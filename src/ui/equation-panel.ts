@@ -493,7 +493,11 @@ export function createEquationPanel(
       pending = true;
       cancelIdle = whenIdle(() => {
         cancelIdle = null;
-        if (pending) renderMath();
+        if (!pending) return;
+        renderMath();
+        // Off screen and already off the input path: write the MathML in the same pass, rather
+        // than leave it for another idle callback (and another layout).
+        math.flush();
       });
     }
 
