@@ -105,20 +105,20 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
   // scales ka and kb alike, and blendUnit removes any common scale.
   const omega = Math.acos(d);
   const inv = 1 / Math.sqrt(1 - d * d);
-  const ka = Math.sin((1 - t) * omega) * inv;
-  const kb = Math.sin(t * omega) * inv;
-  const w = ka * aw + kb * bw;
-  const x = ka * ax + kb * bx;
-  const y = ka * ay + kb * by;
-  const z = ka * az + kb * bz;
-  // One Newton step for 1/|q| (as in blendUnit) puts the result on the unit sphere to ~1 ulp.
-  const e = w * w + x * x + y * y + z * z - 1;
-  if (e < 1e-6 && e > -1e-6) {
-    const f = 1 - 0.5 * e;
-    return { w: w * f, x: x * f, y: y * f, z: z * f };
-  }
-  // The inputs were not unit quaternions; slerp is about directions, so normalise them.
-  return slerp(normalize(a), normalize(b), t);
+  const r = blendUnit(
+    aw,
+    ax,
+    ay,
+    az,
+    bw,
+    bx,
+    by,
+    bz,
+    Math.sin((1 - t) * omega) * inv,
+    Math.sin(t * omega) * inv,
+  );
+  // Null: the inputs were not unit quaternions; slerp is about directions, so normalise them.
+  return r ?? slerp(normalize(a), normalize(b), t);
 }
 
 /** slerp for `a · b ≥ 0.95` (after the flip), where acos(a · b) would lose half the digits. */

@@ -173,10 +173,6 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
   function render(): void {
     if (!renderer || !labels || contextLost || disposed) return;
     renderer.render(scene, camera);
-    // Hand the draw to the GPU process now, so it runs while this thread does style, layout and
-    // paint; otherwise it starts only when the frame is committed, and the commit waits for it
-    // (the whole draw, on a software renderer such as SwiftShader).
-    renderer.getContext().flush();
     labels.render(scene, camera);
     frames += 1;
     root.dataset.frames = String(frames);

@@ -112,7 +112,8 @@ export function createTrail(options: TrailOptions): Trail {
       const x1 = xyz[i + 3]!;
       const y1 = xyz[i + 4]!;
       const z1 = xyz[i + 5]!;
-      const next = distance + Math.hypot(x1 - x0, y1 - y0, z1 - z0);
+      // Lengths only matter to dashes.
+      const next = distStarts ? distance + Math.hypot(x1 - x0, y1 - y0, z1 - z0) : 0;
       for (let c = 0; c < CORNERS; c++) {
         const o = (s * CORNERS + c) * 3;
         a[o] = x0;

@@ -48,9 +48,10 @@ import {
   changedSlots,
   checkLine,
   prepareTex,
+  NUMBER_ATOMS,
   slotDigits,
   slotForm,
-  slotText,
+  slotTexts,
   type PreparedTex,
 } from './panel-model';
 import { boolParam, type ParamSpec, type UrlState } from './url-state';
@@ -119,21 +120,6 @@ interface HtmlSlot {
   readonly rigid: boolean;
 }
 
-/** What each of a slot's atoms shows: the sign, or `(`, `−`, the digits and `)` of a number. */
-function slotTexts(value: string): string[] {
-  if (value === '+' || value === '-') return [slotText(value)];
-  const paren = value.startsWith('(');
-  return [
-    paren ? '(' : '',
-    value.includes('-') ? '\u2212' : '',
-    slotDigits(value),
-    paren ? ')' : '',
-  ];
-}
-
-/** The atom classes KaTeX gives a number's four parts. */
-const NUMBER_ATOMS = ['mopen', 'mord', 'mord', 'mclose'] as const;
-
 /**
  * KaTeX atoms a slot's text may be drawn with (a unary minus is an `mord`; `mtight` marks script
  * size, set by an ancestor). None of these classes has styles of its own.
@@ -161,7 +147,7 @@ class MathArea {
   readonly element: HTMLElement;
   private prepared: PreparedTex | null = null;
   private tex = '';
-  /** Each live slot in KaTeX's HTML (what is drawn), or null where it could not be boxed. */
+  /** Each live slot in KaTeX's HTML (what is drawn), or null where KaTeX drew it otherwise. */
   private htmlSlots: (HtmlSlot | null)[] = [];
   /** The `<mn>` text of each number slot in KaTeX's MathML (what screen readers read), by slot. */
   private mathmlSlots: Map<number, Text> | null = null;
@@ -231,8 +217,10 @@ class MathArea {
    */
   keyboardScroll(): void {
     const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
+    // This runs after every update: touch the DOM (and the accessibility tree) only on a change.
+    if (overflows === this.overflows) return;
+    this.overflows = overflows;
     // Overlay scrollbars (phones, macOS) show nothing until touched: say that the equation goes on.
-    this.element.dataset.overflows = String(overflows);
     if (this.hint) this.hint.hidden = !overflows;
     if (overflows) {
       this.element.tabIndex = 0;
@@ -249,6 +237,8 @@ class MathArea {
   label = 'Equation';
   /** A line under the equation, shown while it is wider than the panel. */
   hint: HTMLElement | null = null;
+  /** Whether the equation was wider than the panel at the last check (null: not checked yet). */
+  private overflows: boolean | null = null;
 
   /** Brings the MathML up to date now (tests and the a11y tree read it). */
   flush(): void {

@@ -97,3 +97,18 @@ export function slotForm(value: string): string {
 export function slotDigits(value: string): string {
   return value.replace(/[^\d.]/g, '');
 }
+
+/** What each of a slot's atoms shows: the sign, or `(`, `−`, the digits and `)` of a number. */
+export function slotTexts(value: string): string[] {
+  if (value === '+' || value === '-') return [slotText(value)];
+  const paren = value.startsWith('(');
+  return [
+    paren ? '(' : '',
+    value.includes('-') ? '\u2212' : '',
+    slotDigits(value),
+    paren ? ')' : '',
+  ];
+}
+
+/** The atom classes KaTeX gives a number's four parts, in the order of {@link slotTexts}. */
+export const NUMBER_ATOMS = ['mopen', 'mord', 'mord', 'mclose'] as const;

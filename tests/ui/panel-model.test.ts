@@ -8,6 +8,7 @@ import {
   slotDigits,
   slotForm,
   slotText,
+  slotTexts,
 } from '../../src/ui/panel-model';
 
 describe('the check line', () => {
@@ -90,6 +91,15 @@ describe('number slots', () => {
   it('draw TeX minus signs as U+2212, as KaTeX does', () => {
     expect(slotText('(-0.300)')).toBe('(\u22120.300)');
     expect(slotText('-')).toBe('\u2212');
+  });
+
+  it('give every number four atom texts, the absent parts empty, and a sign one', () => {
+    expect(slotTexts('(-0.300)')).toEqual(['(', '\u2212', '0.300', ')']);
+    expect(slotTexts('0.300')).toEqual(['', '', '0.300', '']);
+    expect(slotTexts('-0.120')).toEqual(['', '\u2212', '0.120', '']);
+    expect(slotTexts('(0)')).toEqual(['(', '', '0', ')']);
+    expect(slotTexts('-')).toEqual(['\u2212']);
+    expect(slotTexts('+')).toEqual(['+']);
   });
 
   it('split a slot into its form, which MathML spells out, and its digits, an <mn>', () => {

@@ -178,43 +178,41 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
   const exportSummary = el('summary', undefined, 'Show the exported code');
   const exportPre = el('pre', 'slerp-export-code');
   exportDetails.append(exportSummary, exportPre);
-  let exportLabel = 'MATLAB';
-  const copy = async (label: string, text: string): Promise<void> => {
-    exportLabel = label;
-    exportPre.textContent = text;
-    exportPre.dataset.language = label;
-    const lines = text.split('\n').length;
-    try {
-      await navigator.clipboard.writeText(text);
-      copyStatus.textContent = `Copied ${lines} lines of ${label} (iterations = ${state.n}${state.active ? ', active rotation' : ''}).`;
-    } catch {
-      exportDetails.open = true;
-      copyStatus.textContent = `Your browser did not allow copying: select the ${label} code below and copy it (Ctrl+C or ⌘C).`;
-    }
-  };
   const exportOptions = (): ExportOptions => ({
     ...options.exportOptions(),
     iterations: state.n,
     active: state.active,
   });
-  const copyMatlab = createButton(
-    'Copy as MATLAB',
-    () => void copy('MATLAB', matlabExport(exportOptions())),
-  );
+  type Language = 'MATLAB' | 'NumPy/SciPy';
+  /** The last language copied: what the box shows when opened (MATLAB before any copy). */
+  let exportLanguage: Language = 'MATLAB';
+  /** Writes the export for the iterations and switches on screen into the box, and returns it. */
+  const showExport = (language: Language): string => {
+    exportLanguage = language;
+    const text =
+      language === 'MATLAB' ? matlabExport(exportOptions()) : pythonExport(exportOptions());
+    exportPre.textContent = text;
+    exportPre.dataset.language = language;
+    return text;
+  };
+  const copy = async (language: Language): Promise<void> => {
+    const text = showExport(language);
+    const lines = text.split('\n').length;
+    try {
+      await navigator.clipboard.writeText(text);
+      copyStatus.textContent = `Copied ${lines} lines of ${language} (iterations = ${state.n}${state.active ? ', active rotation' : ''}).`;
+    } catch {
+      exportDetails.open = true;
+      copyStatus.textContent = `Your browser did not allow copying: select the ${language} code below and copy it (Ctrl+C or ⌘C).`;
+    }
+  };
+  const copyMatlab = createButton('Copy as MATLAB', () => void copy('MATLAB'));
   copyMatlab.dataset.testid = 'copy-matlab';
-  const copyPython = createButton(
-    'Copy as NumPy/SciPy',
-    () => void copy('NumPy/SciPy', pythonExport(exportOptions())),
-  );
+  const copyPython = createButton('Copy as NumPy/SciPy', () => void copy('NumPy/SciPy'));
   copyPython.dataset.testid = 'copy-python';
   exportsRow.append(copyMatlab, copyPython);
-  // Opened before any copy, the box shows the MATLAB export; after one, the last language copied.
-  // Either way it is made now, for the iterations and switches on screen.
   exportDetails.addEventListener('toggle', () => {
-    if (!exportDetails.open) return;
-    exportPre.textContent =
-      exportLabel === 'MATLAB' ? matlabExport(exportOptions()) : pythonExport(exportOptions());
-    exportPre.dataset.language = exportLabel;
+    if (exportDetails.open) showExport(exportLanguage);
   });
 
   section.append(controls, layout, exportsRow, copyStatus, exportDetails);
