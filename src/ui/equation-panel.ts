@@ -750,11 +750,12 @@ export function mountEquationPanels<S>(
     if (target) {
       target.element.classList.add('is-linked');
       // After layout, so that the shell's own scroll-to-top on navigation has happened. Focus
-      // follows, so that a keyboard user goes on from the linked panel, not from the top.
+      // follows, so that a keyboard user goes on from the linked panel, not from the top. At the
+      // top, not centred: the lesson's scroll-margin then keeps it clear of a sticky figure.
       requestAnimationFrame(() => {
         target.element.tabIndex = -1;
         target.element.focus({ preventScroll: true });
-        target.element.scrollIntoView({ block: 'center' });
+        target.element.scrollIntoView({ block: 'start' });
       });
     }
   }
