@@ -4,7 +4,7 @@
  * input gets a message at the field without losing state.
  */
 import type { Page } from '@playwright/test';
-import { expect, openLesson, test } from './fixtures';
+import { expect, openLesson, settledHash, test } from './fixtures';
 
 const frames = async (page: Page): Promise<number> =>
   Number(await page.locator('.lesson-figure .stage').getAttribute('data-frames'));
@@ -139,7 +139,8 @@ test.describe('algebra lesson', () => {
     await expect(shown).toContainText('=0+0i+0j+1.00k');
     await expect(page.locator('.al-readout')).toContainText('no: qr ≠ rq');
     const before = (await shown.textContent()) ?? '';
-    const hash = await page.evaluate(() => location.hash);
+    // URL writes are coalesced (100 ms): wait for r = j to land before taking the hash to compare.
+    const hash = await settledHash(page);
     await field.fill('2x + 3');
     await expect(field).toHaveAttribute('aria-invalid', 'true');
     const message = page.locator(`#${await field.getAttribute('id')}-error`);
