@@ -59,8 +59,11 @@ declare global {
   interface Window {
     bench: {
       run(n: number): number[];
-      /** The same changes, one macrotask each (like input events), marked `eqp-update` for traces. */
-      runTasks?(n: number): Promise<void>;
+      /**
+       * The same changes, one macrotask each (like input events), marked `eqp-update` for traces;
+       * resolves to each change's cost in ms (panel update plus the style and layout it causes).
+       */
+      runTasks?(n: number): Promise<number[]>;
       ready: boolean;
       renders(): number;
     };
@@ -89,15 +92,18 @@ if (scenario && SCENARIOS[scenario]) {
     },
     runTasks(n) {
       return new Promise((done) => {
+        const costs: number[] = [];
         let i = 0;
         const step = () => {
           i += 1;
           const s = (i % 200 < 100 ? i % 100 : 100 - (i % 100)) / 100;
           performance.mark('eqp-update');
+          const t0 = performance.now();
           panels.update(s);
           if (!params.has('nolayout')) void document.body.offsetHeight;
+          costs.push(performance.now() - t0);
           if (i < n) setTimeout(step, 0);
-          else setTimeout(done, 0);
+          else setTimeout(() => done(costs), 0);
         };
         setTimeout(step, 0);
       });

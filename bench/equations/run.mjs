@@ -7,7 +7,14 @@
  *   --repeat N     measures each scenario N times on a fresh page and reports the median run's
  *                  figures (a busy 2-core machine moves single runs by ±30%), with the p95 range.
  *   --shots <dir>  also writes gallery screenshots (symbolic, substituted, as printed) to <dir>.
+ *   --trace        measures from a Chromium trace instead (main-thread CPU time of each task), and
+ *                  with --breakdown, prints where it goes by trace event. Tracing is not free: with
+ *                  devtools.timeline on, every layout also walks the whole layout tree to count its
+ *                  objects, which about doubles a small layout on a page of 2,000 boxes. So the
+ *                  budget is read from the page's own clock, and the trace is for finding causes.
  *   BENCH_QUERY=&nolayout=1 leaves out the forced style and layout (to split JS from layout cost).
+ *
+ * The page is served cross-origin isolated, so performance.now() ticks in 5 µs, not 100 µs.
  */
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
@@ -47,7 +54,11 @@ const server = createServer(async (req, res) => {
   const file = join(outDir, path === '/' ? 'index.html' : path);
   try {
     const body = await readFile(file);
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+    res.writeHead(200, {
+      'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
+      'cross-origin-opener-policy': 'same-origin',
+      'cross-origin-embedder-policy': 'require-corp',
+    });
     res.end(body);
   } catch {
     res.writeHead(404).end();
@@ -71,12 +82,28 @@ const quantile = (values, p) => {
  * and layout it causes. The trace gives each task's wall time and its main-thread CPU time
  * (`tdur`), which other processes on a busy machine do not inflate.
  */
+const tracing = process.argv.includes('--trace');
+
 async function measure(scenario) {
   await page.goto(`${origin}/?scenario=${scenario}${process.env.BENCH_QUERY ?? ''}`);
   await page.waitForFunction(() => window.bench?.ready);
   await page.evaluate(() => document.fonts.ready);
   await page.evaluate(() => window.bench.runTasks(100)); // warm-up (JIT, fonts, caches)
   const rendersBefore = await page.evaluate(() => window.bench.renders());
+  if (!tracing) {
+    const costs = await page.evaluate((n) => window.bench.runTasks(n), iterations);
+    const renders = (await page.evaluate(() => window.bench.renders())) - rendersBefore;
+    return {
+      scenario,
+      panels: await page.locator('.eqp').count(),
+      updates: costs.length,
+      renders,
+      cpu50: quantile(costs, 0.5),
+      cpu95: quantile(costs, 0.95),
+      wall50: quantile(costs, 0.5),
+      wall95: quantile(costs, 0.95),
+    };
+  }
   await browser.startTracing(page, {
     categories: [
       'devtools.timeline',
@@ -99,6 +126,27 @@ async function measure(scenario) {
     .filter(Boolean);
   if (picked.length === 0)
     throw new Error(`no tasks matched: ${marks.length} marks, ${tasks.length} tasks`);
+  if (process.argv.includes('--breakdown')) {
+    // Where each task's time goes, by trace event name (p50 per task, ms of wall time).
+    const totals = new Map();
+    for (const t of picked) {
+      const inner = mine.filter(
+        (e) => e.ph === 'X' && e !== t && e.ts >= t.ts && e.ts + e.dur <= t.ts + t.dur,
+      );
+      const per = new Map();
+      for (const e of inner) per.set(e.name, (per.get(e.name) ?? 0) + e.dur / 1000);
+      for (const [name, ms] of per) totals.set(name, [...(totals.get(name) ?? []), ms]);
+    }
+    const rowsB = [...totals].map(([name, v]) => [
+      name,
+      v.reduce((a, b) => a + b, 0) / picked.length,
+      v.length,
+    ]);
+    rowsB.sort((a, b) => b[1] - a[1]);
+    console.log(`-- ${scenario}: mean ms per task by event (tasks containing it)`);
+    for (const [name, mean, n] of rowsB.slice(0, 12))
+      console.log(`   ${name.padEnd(40)} ${mean.toFixed(3)}  (${n})`);
+  }
   const wall = picked.map((t) => t.dur / 1000);
   const cpu = picked.map((t) => (t.tdur ?? t.dur) / 1000);
   return {
@@ -132,21 +180,36 @@ for (const scenario of ['cross-product', 'euler-matrices', 'matrices', 'slerp'])
 }
 
 const load = (await import('node:os')).loadavg()[0];
+const isolated = await page.evaluate(() => crossOriginIsolated);
 console.log(
   `Equation panels: main-thread cost of one control change, ${iterations} changes per scenario, median of ${repeat} runs (Chromium ${browser.version()}, load average ${load.toFixed(1)})`,
 );
-console.log(
-  'scenario         panels  full renders   CPU p50   CPU p95   (p95 range)     wall p50   wall p95   CPU p95 ≤ 2 ms',
-);
-for (const r of rows) {
-  const f = (x) => x.toFixed(3).padStart(8);
+const f = (x) => x.toFixed(3).padStart(8);
+const range = (r) => `${r.cpu95min.toFixed(2)}–${r.cpu95max.toFixed(2)}`.padStart(12);
+const renders = (r) => `${r.renders}/${r.updates * r.panels}`.padStart(12);
+if (tracing) {
   console.log(
-    `${r.scenario.padEnd(15)}  ${String(r.panels).padStart(6)}  ${`${r.renders}/${r.updates * r.panels}`.padStart(12)}  ${f(r.cpu50)}  ${f(r.cpu95)}  ${`${r.cpu95min.toFixed(2)}–${r.cpu95max.toFixed(2)}`.padStart(12)}  ${f(r.wall50)}   ${f(r.wall95)}   ${r.cpu95 <= 2 ? 'ok' : 'OVER'}`,
+    'scenario         panels  full renders   CPU p50   CPU p95   (p95 range)     wall p50   wall p95',
+  );
+  for (const r of rows)
+    console.log(
+      `${r.scenario.padEnd(15)}  ${String(r.panels).padStart(6)}  ${renders(r)}  ${f(r.cpu50)}  ${f(r.cpu95)}  ${range(r)}  ${f(r.wall50)}   ${f(r.wall95)}`,
+    );
+  console.log(
+    '(ms from a trace; tracing adds its own work to each layout, see the header of this file)',
+  );
+} else {
+  console.log(
+    'scenario         panels  full renders       p50       p95   (p95 range)   p95 ≤ 2 ms',
+  );
+  for (const r of rows)
+    console.log(
+      `${r.scenario.padEnd(15)}  ${String(r.panels).padStart(6)}  ${renders(r)}  ${f(r.cpu50)}  ${f(r.cpu95)}  ${range(r)}   ${r.cpu95 <= 2 ? 'ok' : 'OVER'}`,
+    );
+  console.log(
+    `(ms of main thread per change, from the page's clock: update + style + layout; timer ${isolated ? '5 µs' : '100 µs (not cross-origin isolated)'})`,
   );
 }
-console.log(
-  '(ms; wall time includes waiting for a busy CPU, CPU time is the main thread’s own work)',
-);
 
 if (shots) {
   const dir = resolve(shots);
