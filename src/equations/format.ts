@@ -24,8 +24,12 @@ export const ZERO_BELOW = 1e-12;
 /** The proper minus sign (U+2212) for plain text. */
 export const MINUS = '\u2212';
 
-/** Magnitudes outside [1e-3, 1e4) print in scientific notation, `1.23 \times 10^{-4}`. */
-const SCI_LOW = 1e-3;
+/**
+ * Magnitudes outside [1e-4, 1e4) print in scientific notation, `1.23 \times 10^{-5}`. The low end
+ * is 1e-4, not 1e-3, so a matrix entry dragged through zero reads `0.000872` for a step, in line
+ * with its column, rather than flipping to a wider `8.72 \times 10^{-4}` (and re-rendering the panel).
+ */
+const SCI_LOW = 1e-4;
 const SCI_HIGH = 1e4;
 
 function clampDigits(digits: number): number {
@@ -55,7 +59,7 @@ function parts(x: number, digits: number): Parts | null {
 }
 
 /**
- * A number as TeX with `digits` significant digits: `0.500`, `-12.3`, `1.23 \times 10^{-4}`.
+ * A number as TeX with `digits` significant digits: `0.500`, `-12.3`, `1.23 \times 10^{-5}`.
  * Zero, `-0` and noise below {@link ZERO_BELOW} give `0`. Non-finite input gives `\text{—}`, so that
  * a panel never shows NaN (callers should report such states through their check instead).
  */
@@ -152,7 +156,7 @@ export function matCells(cells: readonly string[]): string {
 
 /**
  * A number as plain text (not TeX) with the proper minus sign: `−0.500`, `1.23e−4` style is not
- * used here; scientific notation reads `1.23×10⁻⁴`.
+ * used here; scientific notation reads `1.23×10⁻⁵`.
  */
 export function formatPlain(x: number, digits = DEFAULT_DIGITS): string {
   const p = parts(x, digits);

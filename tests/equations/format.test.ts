@@ -41,9 +41,16 @@ describe('num', () => {
   });
 
   it('switches to scientific notation for very small and very large magnitudes', () => {
-    expect(num(0.000123)).toBe('1.23 \\times 10^{-4}');
+    expect(num(0.0000123)).toBe('1.23 \\times 10^{-5}');
     expect(num(-45678)).toBe('-4.57 \\times 10^{4}');
     expect(num(9999.7)).toBe('1.00 \\times 10^{4}');
+  });
+
+  it('keeps fixed point down to 1e-4, so an entry passing near zero stays in line', () => {
+    expect(num(0.000123)).toBe('0.000123');
+    expect(num(-0.000872)).toBe('-0.000872');
+    expect(num(0.0001)).toBe('0.000100');
+    expect(num(0.0000999)).toBe('9.99 \\times 10^{-5}');
   });
 
   it('never prints NaN or Infinity', () => {
