@@ -31,8 +31,11 @@
  * - Renders with KaTeX (`output: 'htmlAndMathml'`, so screen readers get MathML) only when the TeX
  *   string changed in more than its numbers. When only numbers changed, including their signs, the
  *   parentheses of a negative factor, a term's `+`/`−` and exact zeros, it rewrites those in place:
- *   the drawn HTML at once, the MathML when the browser is idle. A slider dragged through zero
- *   never re-renders; a number that needs scientific notation (|x| < 10⁻³) still does.
+ *   the drawn HTML at once, the MathML once the controls rest. A slider dragged through zero
+ *   never re-renders; a number that needs scientific notation (|x| < 10⁻⁴) still does.
+ * - Changed numbers and signs are drawn out of flow, over a hidden copy that keeps their room, so
+ *   a slider step lays out a few boxes, not the equation's tables. A number that grows wider
+ *   widens its room at once; one that narrows keeps a gap until the controls rest.
  * - Shows the paper's label (Eq 3, Table 1, §3.2 R, …), a Symbolic / Numbers toggle, and a
  *   "Copy TeX" button that copies the TeX on screen.
  * - Shows the check line: `✓ holds (|lhs − rhs| = 2.2e−16)` in green or `✗ fails by 0.73` in
@@ -112,6 +115,14 @@ function toggleButton(label: string, pressed: boolean): HTMLButtonElement {
  */
 interface HtmlSlot {
   readonly texts: readonly Text[];
+  /**
+   * The atom that draws each text. Once its text has changed (a number's digits from the start),
+   * an atom keeps its room from a hidden copy of a text (`data-ghost`), and draws the live text in
+   * a `position: fixed` child: see {@link MathArea.write}.
+   */
+  readonly atoms: readonly HTMLElement[];
+  /** Each atom's `data-ghost` (the text its room is made for), or null while it draws in flow. */
+  readonly rooms: (string | null)[];
   value: string;
   /**
    * After an operator such as `\sin`, TeX spaces a number and a parenthesis differently: a slot
@@ -152,11 +163,13 @@ class MathArea {
   /** The `<mn>` text of each number slot in KaTeX's MathML (what screen readers read), by slot. */
   private mathmlSlots: Map<number, Text> | null = null;
   private annotation: Element | null = null;
-  /** MathML numbers still to write, by slot; flushed when the browser is idle. */
+  /** MathML numbers still to write, by slot; flushed once the controls rest. */
   private pendingMath = new Map<number, string>();
-  /** A sign or parenthesis changed: the MathML is rebuilt (when idle), not patched. */
+  /** A sign or parenthesis changed: the MathML is rebuilt (at rest), not patched. */
   private mathStale = false;
   private cancelMath: (() => void) | null = null;
+  /** When the last patch ran (performance.now()), for {@link whenRested}. */
+  private lastPatch = 0;
   renders = 0;
 
   constructor(className: string) {
@@ -240,10 +253,14 @@ class MathArea {
   /** Whether the equation was wider than the panel at the last check (null: not checked yet). */
   private overflows: boolean | null = null;
 
-  /** Brings the MathML up to date now (tests and the a11y tree read it). */
+  /**
+   * Brings the MathML up to date now (tests and the a11y tree read it), and closes the gaps that
+   * narrower numbers left: what the controls resting does.
+   */
   flush(): void {
     this.cancelMath?.();
     this.cancelMath = null;
+    this.closeUp();
     if (this.mathStale) {
       this.mathStale = false;
       this.pendingMath.clear();
@@ -269,11 +286,48 @@ class MathArea {
     this.scrollCheck = null;
   }
 
+  /** Some number is drawn narrower than the room it keeps (`data-settling` on the area). */
+  private narrowed = false;
+
+  /** Gives every atom the width of its text again: the layout a fresh render has. */
+  private closeUp(): void {
+    if (!this.narrowed) return;
+    this.narrowed = false;
+    delete this.element.dataset.settling;
+    for (const slot of this.htmlSlots) {
+      slot?.rooms.forEach((ghost, part) => {
+        const text = slot.texts[part]!.data;
+        if (ghost !== null && drawnWidth(ghost) !== drawnWidth(text)) setRoom(slot, part, text);
+      });
+    }
+    this.checkScroll();
+  }
+
   private dropPendingMath(): void {
     this.cancelMath?.();
     this.cancelMath = null;
     this.pendingMath.clear();
     this.mathStale = false;
+    this.narrowed = false;
+    delete this.element.dataset.settling;
+  }
+
+  /**
+   * Sets one atom's text; true if it is now drawn narrower than its room. The ghost holds the
+   * atom's room: while the text fits it, only the out-of-flow text needs layout, not the KaTeX
+   * tables around it (about 30 µs a number). A wider text widens the room at once; a narrower one
+   * (0.100 to 0.0968, −1.00 to 1.00) leaves a gap until the controls rest, so a drag through a
+   * power of ten or through zero does not lay the equation out on every step.
+   */
+  private write(slot: HtmlSlot, part: number, text: string): boolean {
+    const node = slot.texts[part]!;
+    if (node.data === text) return false;
+    if (slot.rooms[part] === null) makeRoom(slot, part);
+    node.data = text;
+    const room = drawnWidth(slot.rooms[part]!);
+    const width = drawnWidth(text);
+    if (!(width <= room)) setRoom(slot, part, text);
+    return width < room;
   }
 
   /** Finds each live slot's atoms after a full render, and its MathML. */
@@ -285,18 +339,26 @@ class MathArea {
       const value = p.values[i];
       if (value === undefined) continue;
       // KaTeX puts the spacing to the next atom inside the same wrapper: it stays where it is.
-      const atoms = Array.from(wrapper.children).filter((c) => !c.classList.contains('mspace'));
+      const atoms = (Array.from(wrapper.children) as HTMLElement[]).filter(
+        (c) => !c.classList.contains('mspace'),
+      );
       if (atoms.length === 0 || !atoms.every(isSlotAtom)) continue;
       const rigid = atomBefore(wrapper)?.classList.contains('mop') ?? false;
       const wanted = slotTexts(value);
       if (p.kinds[i] === 'sign') {
         if (atoms.length === 1 && atoms[0]!.textContent === wanted[0])
-          this.htmlSlots[i] = { texts: [atoms[0]!.firstChild as Text], value, rigid };
+          this.htmlSlots[i] = {
+            texts: [atoms[0]!.firstChild as Text],
+            atoms: [atoms[0]!],
+            rooms: [null],
+            value,
+            rigid,
+          };
         continue;
       }
       // Match KaTeX's atoms to the four parts, in order; the parts it did not draw are added empty.
       const tight = atoms[0]!.classList.contains('mtight');
-      const parts: Element[] = [];
+      const parts: HTMLElement[] = [];
       let k = 0;
       NUMBER_ATOMS.forEach((cls, part) => {
         const atom = atoms[k];
@@ -313,14 +375,14 @@ class MathArea {
       });
       if (k !== atoms.length || parts.some((a, part) => a.textContent !== wanted[part])) continue;
       atoms[0]!.before(...parts);
-      this.htmlSlots[i] = {
-        texts: parts.map((a) => {
-          if (!a.firstChild) a.append(document.createTextNode(''));
-          return a.firstChild as Text;
-        }),
-        value,
-        rigid,
-      };
+      const texts = parts.map((a) => {
+        if (!a.firstChild) a.append(document.createTextNode(''));
+        return a.firstChild as Text;
+      });
+      const slot: HtmlSlot = { texts, atoms: parts, rooms: [null, null, null, null], value, rigid };
+      // Digits change with almost every step: they draw out of flow from the start.
+      makeRoom(slot, DIGITS);
+      this.htmlSlots[i] = slot;
     }
     this.indexMathml(p);
   }
@@ -351,11 +413,12 @@ class MathArea {
 
   /**
    * Rewrites the changed slots in place. The drawn HTML changes now; the MathML follows when the
-   * browser is idle, so a slider drag pays for one tree, and screen readers (which read after the
+   * controls rest, so a slider drag pays for one tree, and screen readers (which read after the
    * drag) still get the current numbers.
    */
   private patch(prev: PreparedTex, next: PreparedTex): boolean {
     const changed = changedSlots(prev, next);
+    let narrowed = false;
     for (const i of changed) {
       const slot = this.htmlSlots[i];
       if (!slot) return false;
@@ -365,8 +428,7 @@ class MathArea {
       const slot = this.htmlSlots[i]!;
       const value = next.values[i]!;
       slotTexts(value).forEach((text, part) => {
-        const node = slot.texts[part]!;
-        if (node.data !== text) node.data = text;
+        if (this.write(slot, part, text)) narrowed = true;
       });
       const mn = this.mathmlSlots?.get(i);
       if (next.kinds[i] === 'number' && mn && slotForm(value) === slotForm(slot.value))
@@ -374,14 +436,82 @@ class MathArea {
       else this.mathStale = true;
       slot.value = value;
     }
-    if (!this.cancelMath) {
-      this.cancelMath = whenIdle(() => {
+    if (narrowed && !this.narrowed) {
+      this.narrowed = true;
+      this.element.dataset.settling = '';
+    }
+    // Patching the MathML lays it out again (it is hidden, not skipped): during a drag that would
+    // land in the next change's layout, so it waits, with the gaps, until the controls rest.
+    this.lastPatch = performance.now();
+    this.cancelMath ??= whenRested(
+      () => this.lastPatch,
+      () => {
         this.cancelMath = null;
         this.flush();
-      });
-    }
+      },
+    );
     return true;
   }
+}
+
+/** Which of a number's four atoms ({@link NUMBER_ATOMS}) holds its digits. */
+const DIGITS = 2;
+
+/** How long the controls must rest before the MathML and narrowed numbers catch up, in ms. */
+const SETTLE_MS = 400;
+
+/** Widths in em of what a slot draws, in KaTeX_Main: every digit is 0.5em. */
+const WIDTHS: Record<string, number> = {
+  '.': 0.278,
+  '\u2212': 0.778,
+  '+': 0.778,
+  '(': 0.389,
+  ')': 0.389,
+};
+
+/** The drawn width of a slot's text in em; NaN for any other text, so it is never taken to fit. */
+function drawnWidth(text: string): number {
+  let width = 0;
+  for (const c of text) width += c >= '0' && c <= '9' ? 0.5 : (WIDTHS[c] ?? NaN);
+  return width;
+}
+
+/** Moves an atom's text into an out-of-flow child, over a hidden copy that keeps its room. */
+function makeRoom(slot: HtmlSlot, part: number): void {
+  const atom = slot.atoms[part]!;
+  const node = slot.texts[part]!;
+  const live = make('span', 'eqp-live');
+  setRoom(slot, part, node.data);
+  atom.replaceChild(live, node);
+  live.append(node);
+}
+
+/** Makes an atom's room the width of `text`. */
+function setRoom(slot: HtmlSlot, part: number, text: string): void {
+  slot.rooms[part] = text;
+  slot.atoms[part]!.setAttribute('data-ghost', text);
+}
+
+/**
+ * Runs `work` once nothing has changed for {@link SETTLE_MS} (`last` gives the time of the latest
+ * change) and the browser is idle. A drag does not restart a timer on every step: the one timer
+ * looks at `last` when it fires, and waits out the rest.
+ */
+function whenRested(last: () => number, work: () => void): () => void {
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  let cancelIdle: (() => void) | null = null;
+  const wait = (ms: number) => {
+    timer = setTimeout(() => {
+      const left = last() + SETTLE_MS - performance.now();
+      if (left > 1) wait(left);
+      else cancelIdle = whenIdle(work);
+    }, ms);
+  };
+  wait(SETTLE_MS);
+  return () => {
+    clearTimeout(timer);
+    cancelIdle?.();
+  };
 }
 
 /** Runs `work` when the browser is idle (or soon, where requestIdleCallback is missing). */

@@ -24,7 +24,7 @@ test.describe('equation panels', () => {
     await expect(math).toContainText('6.00k');
     await expect(math).not.toContainText('5.00k');
     await expect(panel.locator('.eqp-check')).toHaveText(/^✓ holds/);
-    // The screen-reader MathML follows too (it is written when the browser is idle).
+    // The screen-reader MathML follows too (it is written once the controls rest).
     await expect(panel.locator('.katex-mathml').first()).toContainText('6.00');
   });
 
@@ -55,6 +55,8 @@ test.describe('equation panels', () => {
       await p.evaluate(() => document.fonts.ready);
       return math(p).locator('.katex-display').screenshot({ animations: 'disabled' });
     };
+    // Numbers that got narrower keep their room until the controls rest.
+    await expect(math(page)).not.toHaveAttribute('data-settling');
     expect((await shot(page)).equals(await shot(fresh))).toBe(true);
     // The screen-reader MathML is rebuilt when the browser is idle, to the same tree.
     const mathml = (p: typeof page) =>
@@ -62,6 +64,51 @@ test.describe('equation panels', () => {
         .locator('.katex-mathml')
         .evaluate((e) => e.innerHTML);
     await expect.poll(() => mathml(page)).toBe(await mathml(fresh));
+    await fresh.close();
+  });
+
+  test('a number that gets narrower keeps its room while the control moves, then closes up to a fresh render’s layout', async ({
+    page,
+    browser,
+  }) => {
+    await openLesson(page, 'cross-product', { query: 'q=0.5,2,3&r=-2,1,0.5' });
+    const math = (p: typeof page) =>
+      p.locator('.lesson-text .eqp[data-eq="eq3"] .eqp-math').first();
+    await expect(math(page).locator('.katex-html')).toContainText('0.500');
+    // On screen: a panel out of view does its work when idle, and closes up at once.
+    await math(page).scrollIntoViewIfNeeded();
+    // Record, as it happens, each atom drawn narrower than its room (the gap, while settling).
+    await math(page).evaluate((area) => {
+      const w = window as unknown as { gaps: string[][] };
+      w.gaps = [];
+      new MutationObserver(() => {
+        if (!area.hasAttribute('data-settling')) return;
+        w.gaps.push(
+          Array.from(area.querySelectorAll<HTMLElement>('[data-ghost]'))
+            .filter((a) => a.dataset.ghost!.length > a.textContent!.length)
+            .map((a) => `${a.textContent}<${a.dataset.ghost}`),
+        );
+      }).observe(area, { attributes: true, attributeFilter: ['data-settling'] });
+    });
+    const renders = await math(page).getAttribute('data-renders');
+    await page.locator('input[name="q-x"]').fill('1');
+    await expect(math(page).locator('.katex-html')).toContainText('1.00⋅1.00');
+    // x1 went from 0.500 to 1.00: drawn at once, in the room 0.500 had, with no KaTeX render.
+    await expect
+      .poll(() => page.evaluate(() => (window as unknown as { gaps: string[][] }).gaps.flat()))
+      .toContain('1.00<0.500');
+    expect(await math(page).getAttribute('data-renders')).toBe(renders);
+    // At rest every number has the width of its digits again, and the panel looks exactly like
+    // the same state rendered afresh.
+    await expect(math(page)).not.toHaveAttribute('data-settling');
+    const fresh = await browser.newPage({ viewport: page.viewportSize()! });
+    await fresh.goto(`./${await settledHash(page)}`);
+    await expect(math(fresh).locator('.katex-html')).toContainText('1.00⋅1.00');
+    const shot = async (p: typeof page) => {
+      await p.evaluate(() => document.fonts.ready);
+      return math(p).locator('.katex-display').screenshot({ animations: 'disabled' });
+    };
+    expect((await shot(page)).equals(await shot(fresh))).toBe(true);
     await fresh.close();
   });
 
