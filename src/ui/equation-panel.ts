@@ -42,7 +42,7 @@
  *   vermillion (#D55E00), always with its symbol.
  * - For an erratum: a note "The paper prints …" and a "Show as printed" switch (aria-pressed) that
  *   renders the printed form with the same live numbers and its failing residual.
- * - Panels scrolled out of view defer their KaTeX work to idle time.
+ * - Panels scrolled out of view defer their KaTeX work until the controls rest or they scroll in.
  */
 import type { EquationForm, EquationView } from '../equations';
 import { renderMathml, renderTex } from './katex';
@@ -589,6 +589,8 @@ export function createEquationPanel(
   let cancelIdle: (() => void) | null = null;
   let visible = true;
   let pending = false;
+  /** When an off-screen change last came in (performance.now()). */
+  let lastChange = 0;
 
   const form = (): EquationForm => (printed && view.erratum ? view.erratum.printed : view);
   const texNow = (): string => (mode === 'symbolic' ? form().symbolic : form().substituted);
@@ -609,16 +611,24 @@ export function createEquationPanel(
       cancelIdle?.();
       cancelIdle = null;
       renderMath();
-    } else if (!pending) {
-      pending = true;
-      cancelIdle = whenIdle(() => {
-        cancelIdle = null;
-        if (!pending) return;
-        renderMath();
-        // Off screen and already off the input path: write the MathML in the same pass, rather
-        // than leave it for another idle callback (and another layout).
-        math.flush();
-      });
+    } else {
+      lastChange = performance.now();
+      if (!pending) {
+        pending = true;
+        // Off screen, the equation catches up once the controls rest (or when it scrolls into
+        // view), not after every step of a drag; screen readers read it after the drag.
+        cancelIdle = whenRested(
+          () => lastChange,
+          () => {
+            cancelIdle = null;
+            if (!pending) return;
+            renderMath();
+            // Already off the input path: write the MathML in the same pass, rather than leave
+            // it for another callback (and another layout).
+            math.flush();
+          },
+        );
+      }
     }
 
     const line = checkLine(f.check);
