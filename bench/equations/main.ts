@@ -64,10 +64,28 @@ declare global {
        * resolves to each change's cost in ms (panel update plus the style and layout it causes).
        */
       runTasks?(n: number): Promise<number[]>;
+      /**
+       * Waits for the controls to count as resting, and resolves to the cost in ms of the work the
+       * panels did then (MathML and closing up gaps: idle callbacks plus the layout they cause).
+       */
+      rest?(): Promise<number>;
       ready: boolean;
       renders(): number;
     };
   }
+}
+
+/** Every idle callback's cost (its work plus the style and layout it causes), in ms. */
+const idleCosts: number[] = [];
+if (typeof requestIdleCallback === 'function') {
+  const request = requestIdleCallback.bind(window);
+  window.requestIdleCallback = (work, options) =>
+    request((deadline) => {
+      const t0 = performance.now();
+      work(deadline);
+      void document.body.offsetHeight;
+      idleCosts.push(performance.now() - t0);
+    }, options);
 }
 
 const scenario = params.get('scenario');
@@ -89,6 +107,12 @@ if (scenario && SCENARIOS[scenario]) {
         costs.push(performance.now() - t0);
       }
       return costs;
+    },
+    async rest() {
+      const from = idleCosts.length;
+      // The panels rest 400 ms after the last change, then wait for idle time (at most 300 ms).
+      await new Promise((done) => setTimeout(done, 1200));
+      return idleCosts.slice(from).reduce((a, b) => a + b, 0);
     },
     runTasks(n) {
       return new Promise((done) => {

@@ -93,7 +93,9 @@ async function measure(scenario) {
   if (!tracing) {
     const costs = await page.evaluate((n) => window.bench.runTasks(n), iterations);
     const renders = (await page.evaluate(() => window.bench.renders())) - rendersBefore;
+    const rest = await page.evaluate(() => window.bench.rest());
     return {
+      rest,
       scenario,
       panels: await page.locator('.eqp').count(),
       updates: costs.length,
@@ -176,6 +178,7 @@ for (const scenario of ['cross-product', 'euler-matrices', 'matrices', 'slerp'])
     wall95: pick('wall95'),
     cpu95min: Math.min(...runs.map((run) => run.cpu95)),
     cpu95max: Math.max(...runs.map((run) => run.cpu95)),
+    rest: pick('rest'),
   });
 }
 
@@ -200,14 +203,17 @@ if (tracing) {
   );
 } else {
   console.log(
-    'scenario         panels  full renders       p50       p95   (p95 range)   p95 ≤ 2 ms',
+    'scenario         panels  full renders       p50       p95   (p95 range)   p95 ≤ 2 ms   at rest, once',
   );
   for (const r of rows)
     console.log(
-      `${r.scenario.padEnd(15)}  ${String(r.panels).padStart(6)}  ${renders(r)}  ${f(r.cpu50)}  ${f(r.cpu95)}  ${range(r)}   ${r.cpu95 <= 2 ? 'ok' : 'OVER'}`,
+      `${r.scenario.padEnd(15)}  ${String(r.panels).padStart(6)}  ${renders(r)}  ${f(r.cpu50)}  ${f(r.cpu95)}  ${range(r)}   ${(r.cpu95 <= 2 ? 'ok' : 'OVER').padEnd(10)}  ${f(r.rest)}`,
     );
   console.log(
-    `(ms of main thread per change, from the page's clock: update + style + layout; timer ${isolated ? '5 µs' : '100 µs (not cross-origin isolated)'})`,
+    `(ms of main thread per change, from the page's clock: update + style + layout; timer ${isolated ? '5 µs' : '100 µs (not cross-origin isolated)'}.`,
+  );
+  console.log(
+    ' At rest: once the controls rest for 400 ms, the panels write their MathML and close the gaps narrower numbers left.)',
   );
 }
 
