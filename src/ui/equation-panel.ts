@@ -35,7 +35,7 @@
  *   never re-renders; a number that needs scientific notation (|x| < 10⁻⁴) still does.
  * - Changed numbers and signs are drawn out of flow, over a hidden copy that keeps their room, so
  *   a slider step lays out a few boxes, not the equation's tables. A number that grows wider
- *   widens its room at once; one that narrows keeps a gap until the controls rest.
+ *   widens its room at once; one that narrows during a drag keeps a gap until the controls rest.
  * - Shows the paper's label (Eq 3, Table 1, §3.2 R, …), a Symbolic / Numbers toggle, and a
  *   "Copy TeX" button that copies the TeX on screen.
  * - Shows the check line: `✓ holds (|lhs − rhs| = 2.2e−16)` in green or `✗ fails by 0.73` in
@@ -169,7 +169,7 @@ class MathArea {
   private mathStale = false;
   private cancelMath: (() => void) | null = null;
   /** When the last patch ran (performance.now()), for {@link whenRested}. */
-  private lastPatch = 0;
+  private lastPatch = -Infinity;
   renders = 0;
 
   constructor(className: string) {
@@ -315,19 +315,20 @@ class MathArea {
   /**
    * Sets one atom's text; true if it is now drawn narrower than its room. The ghost holds the
    * atom's room: while the text fits it, only the out-of-flow text needs layout, not the KaTeX
-   * tables around it (about 30 µs a number). A wider text widens the room at once; a narrower one
-   * (0.100 to 0.0968, −1.00 to 1.00) leaves a gap until the controls rest, so a drag through a
-   * power of ten or through zero does not lay the equation out on every step.
+   * tables around it (about 30 µs a number). A wider text widens the room at once. A narrower one
+   * (0.100 to 0.0968, −1.00 to 1.00) narrows it at once too after a single change, but while the
+   * controls are `moving` it leaves a gap until they rest, so a drag through a power of ten or
+   * through zero does not lay the equation out on every step.
    */
-  private write(slot: HtmlSlot, part: number, text: string): boolean {
+  private write(slot: HtmlSlot, part: number, text: string, moving: boolean): boolean {
     const node = slot.texts[part]!;
     if (node.data === text) return false;
     if (slot.rooms[part] === null) makeRoom(slot, part);
     node.data = text;
     const room = drawnWidth(slot.rooms[part]!);
     const width = drawnWidth(text);
-    if (!(width <= room)) setRoom(slot, part, text);
-    return width < room;
+    if (!(width <= room) || (!moving && width !== room)) setRoom(slot, part, text);
+    return moving && width < room;
   }
 
   /** Finds each live slot's atoms after a full render, and its MathML. */
@@ -419,6 +420,9 @@ class MathArea {
   private patch(prev: PreparedTex, next: PreparedTex): boolean {
     const changed = changedSlots(prev, next);
     let narrowed = false;
+    // A change within SETTLE_MS of the last one is a drag (or a held key) going on.
+    const now = performance.now();
+    const moving = now - this.lastPatch < SETTLE_MS;
     for (const i of changed) {
       const slot = this.htmlSlots[i];
       if (!slot) return false;
@@ -428,7 +432,7 @@ class MathArea {
       const slot = this.htmlSlots[i]!;
       const value = next.values[i]!;
       slotTexts(value).forEach((text, part) => {
-        if (this.write(slot, part, text)) narrowed = true;
+        if (this.write(slot, part, text, moving)) narrowed = true;
       });
       const mn = this.mathmlSlots?.get(i);
       if (next.kinds[i] === 'number' && mn && slotForm(value) === slotForm(slot.value))
@@ -442,7 +446,7 @@ class MathArea {
     }
     // Patching the MathML lays it out again (it is hidden, not skipped): during a drag that would
     // land in the next change's layout, so it waits, with the gaps, until the controls rest.
-    this.lastPatch = performance.now();
+    this.lastPatch = now;
     this.cancelMath ??= whenRested(
       () => this.lastPatch,
       () => {

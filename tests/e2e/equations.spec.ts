@@ -67,7 +67,7 @@ test.describe('equation panels', () => {
     await fresh.close();
   });
 
-  test('a number that gets narrower keeps its room while the control moves, then closes up to a fresh render’s layout', async ({
+  test('a number that gets narrower closes up at once after one change, but keeps its room during a drag until the controls rest', async ({
     page,
     browser,
   }) => {
@@ -90,13 +90,24 @@ test.describe('equation panels', () => {
         );
       }).observe(area, { attributes: true, attributeFilter: ['data-settling'] });
     });
+    const gaps = () => page.evaluate(() => (window as unknown as { gaps: string[][] }).gaps.flat());
     const renders = await math(page).getAttribute('data-renders');
+
+    // One change, x1 from 0.500 to 1.00: drawn at its own width at once, with no KaTeX render.
     await page.locator('input[name="q-x"]').fill('1');
     await expect(math(page).locator('.katex-html')).toContainText('1.00⋅1.00');
-    // x1 went from 0.500 to 1.00: drawn at once, in the room 0.500 had, with no KaTeX render.
-    await expect
-      .poll(() => page.evaluate(() => (window as unknown as { gaps: string[][] }).gaps.flat()))
-      .toContain('1.00<0.500');
+    await page.waitForTimeout(600);
+    expect(await gaps()).toEqual([]);
+
+    // A drag: 0.700, then 1.00 120 ms later. 1.00 is drawn in the room 0.700 had until it rests.
+    await page.locator('input[name="q-x"]').evaluate(async (field: HTMLInputElement) => {
+      for (const value of ['0.7', '1']) {
+        field.value = value;
+        field.dispatchEvent(new Event('input', { bubbles: true }));
+        await new Promise((done) => setTimeout(done, 120));
+      }
+    });
+    await expect.poll(gaps).toContain('1.00<0.700');
     expect(await math(page).getAttribute('data-renders')).toBe(renders);
     // At rest every number has the width of its digits again, and the panel looks exactly like
     // the same state rendered afresh.
