@@ -49,11 +49,12 @@ function parts(x: number, digits: number): Parts | null {
   const d = clampDigits(digits);
   const a = Math.abs(x);
   if (a < ZERO_BELOW) return { negative: false, mantissa: '0', exponent: null };
-  if (a >= SCI_LOW && a < SCI_HIGH) {
-    const text = a.toPrecision(d);
-    // Rounding can carry into scientific notation (9999.7 -> "1.00e+4"): fall through to it.
-    if (!text.includes('e')) return { negative: x < 0, mantissa: text, exponent: null };
-  }
+  const text = a.toPrecision(d);
+  // Decide on the rounded value: 9.9996e-5 prints 0.000100, like 1e-4 (not 1.00 × 10⁻⁴), and
+  // rounding can carry into scientific notation (9999.7 -> "1.00e+4").
+  const rounded = Number(text);
+  if (rounded >= SCI_LOW && rounded < SCI_HIGH && !text.includes('e'))
+    return { negative: x < 0, mantissa: text, exponent: null };
   const [m, e] = a.toExponential(d - 1).split('e');
   return { negative: x < 0, mantissa: m ?? '0', exponent: Number(e) };
 }

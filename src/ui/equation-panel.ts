@@ -176,6 +176,13 @@ class MathArea {
     this.element = make('div', className);
     // Wide equations scroll sideways: keyboard users must be able to focus and scroll them (axe scrollable-region-focusable).
     this.element.tabIndex = 0;
+    // Live numbers are drawn out of flow, so a plain copy would break the equation into lines
+    // around each one: copy the TeX instead, as KaTeX's copy-tex extension does.
+    this.element.addEventListener('copy', (event) => {
+      if (!this.tex || !event.clipboardData) return;
+      event.clipboardData.setData('text/plain', this.tex);
+      event.preventDefault();
+    });
   }
 
   get current(): string {
@@ -464,6 +471,9 @@ const DIGITS = 2;
 /** How long the controls must rest before the MathML and narrowed numbers catch up, in ms. */
 const SETTLE_MS = 400;
 
+/** The longest the MathML and narrowed numbers wait while the controls keep moving, in ms. */
+const MAX_WAIT_MS = 2000;
+
 /** Widths in em of what a slot draws, in KaTeX_Main: every digit is 0.5em. */
 const WIDTHS: Record<string, number> = {
   '.': 0.278,
@@ -498,17 +508,25 @@ function setRoom(slot: HtmlSlot, part: number, text: string): void {
 
 /**
  * Runs `work` once nothing has changed for {@link SETTLE_MS} (`last` gives the time of the latest
- * change) and the browser is idle. A drag does not restart a timer on every step: the one timer
- * looks at `last` when it fires, and waits out the rest.
+ * change) and the browser is idle, or after {@link MAX_WAIT_MS} at the latest: playback changes the
+ * numbers every 200 ms and never rests, and screen readers must not keep the numbers from before
+ * Play. A drag does not restart a timer on every step: the one timer looks at `last` when it
+ * fires, and waits out the rest.
  */
 function whenRested(last: () => number, work: () => void): () => void {
+  const start = performance.now();
   let timer: ReturnType<typeof setTimeout> | undefined;
   let cancelIdle: (() => void) | null = null;
+  const left = () => Math.min(last() + SETTLE_MS, start + MAX_WAIT_MS) - performance.now();
   const wait = (ms: number) => {
     timer = setTimeout(() => {
-      const left = last() + SETTLE_MS - performance.now();
-      if (left > 1) wait(left);
-      else cancelIdle = whenIdle(work);
+      if (left() > 1) return wait(left());
+      cancelIdle = whenIdle(() => {
+        cancelIdle = null;
+        // The controls may have moved again while this waited for idle time.
+        if (left() > 1) wait(left());
+        else work();
+      });
     }, ms);
   };
   wait(SETTLE_MS);

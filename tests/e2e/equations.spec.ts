@@ -58,7 +58,7 @@ test.describe('equation panels', () => {
     // Numbers that got narrower keep their room until the controls rest.
     await expect(math(page)).not.toHaveAttribute('data-settling');
     expect((await shot(page)).equals(await shot(fresh))).toBe(true);
-    // The screen-reader MathML is rebuilt when the browser is idle, to the same tree.
+    // The screen-reader MathML is rebuilt once the controls rest, to the same tree.
     const mathml = (p: typeof page) =>
       math(p)
         .locator('.katex-mathml')
@@ -75,7 +75,7 @@ test.describe('equation panels', () => {
     const math = (p: typeof page) =>
       p.locator('.lesson-text .eqp[data-eq="eq3"] .eqp-math').first();
     await expect(math(page).locator('.katex-html')).toContainText('0.500');
-    // On screen: a panel out of view does its work when idle, and closes up at once.
+    // On screen: a panel out of view catches up only when the controls rest.
     await math(page).scrollIntoViewIfNeeded();
     // Record, as it happens, each atom drawn narrower than its room (the gap, while settling).
     await math(page).evaluate((area) => {
@@ -121,6 +121,48 @@ test.describe('equation panels', () => {
     };
     expect((await shot(page)).equals(await shot(fresh))).toBe(true);
     await fresh.close();
+  });
+
+  for (const [id, eq] of [
+    ['cross-product', 'eq3'],
+    ['euler-matrices', 's31-rz'],
+    ['slerp', 'eq6'],
+  ] as const)
+    test(`${id}: live numbers drawn out of flow sit exactly where KaTeX draws them in flow`, async ({
+      page,
+    }) => {
+      await openLesson(page, id);
+      const math = page.locator(`.lesson-text .eqp[data-eq="${eq}"] .eqp-math`).first();
+      await math.scrollIntoViewIfNeeded();
+      await expect(math.locator('.eqp-live').first()).toBeAttached();
+      await page.evaluate(() => document.fonts.ready);
+      const drawn = await math.screenshot({ animations: 'disabled' });
+      // KaTeX's own layout: each text back in flow, with no room around it.
+      await page.addStyleTag({
+        content:
+          '.eqp-live { position: static !important } [data-ghost] { display: inline !important } [data-ghost]::after { content: none !important }',
+      });
+      expect(drawn.equals(await math.screenshot({ animations: 'disabled' }))).toBe(true);
+    });
+
+  test('copying from an equation gives its TeX, not the drawn text broken into lines', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product', { query: 'q=1,2,3&r=-2,1,0.5' });
+    const panel = page.locator('.lesson-text .eqp[data-eq="eq3"]').first();
+    await expect(panel.locator('.eqp-math .katex-html')).toContainText('5.00k');
+    const copied = await panel.locator('.eqp-math .katex-html').evaluate((html) => {
+      const event = new ClipboardEvent('copy', {
+        clipboardData: new DataTransfer(),
+        bubbles: true,
+        cancelable: true,
+      });
+      html.dispatchEvent(event);
+      return event.clipboardData!.getData('text/plain');
+    });
+    expect(copied).toContain('\\mathbf{k}');
+    expect(copied).toContain('5.00');
+    expect(copied).not.toContain('\n');
   });
 
   test('"Show as printed" renders the paper’s Eq 3 with the same numbers and a failing residual (E6)', async ({

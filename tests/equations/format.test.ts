@@ -51,6 +51,8 @@ describe('num', () => {
     expect(num(-0.000872)).toBe('-0.000872');
     expect(num(0.0001)).toBe('0.000100');
     expect(num(0.0000999)).toBe('9.99 \\times 10^{-5}');
+    // Decided on the rounded value: this rounds to 1.00e-4, so it prints like 1e-4 does.
+    expect(num(0.000099996)).toBe('0.000100');
   });
 
   it('never prints NaN or Infinity', () => {
