@@ -3,7 +3,7 @@
  * after one control change (target: p95 ≤ 2 ms). Builds bench/equations/ with Vite, serves it,
  * and drives each scenario in the system Chromium.
  *
- * Usage: node bench/equations/run.mjs [--iterations 600] [--repeat 3] [--shots <dir>]
+ * Usage: npm run bench:equations -- [--iterations 600] [--repeat 3] [--shots <dir>] [--trace]
  *   --repeat N     measures each scenario N times on a fresh page and reports the median run's
  *                  figures (a busy 2-core machine moves single runs by ±30%), with the p95 range.
  *   --shots <dir>  also writes gallery screenshots (symbolic, substituted, as printed) to <dir>.
