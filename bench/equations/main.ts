@@ -1,8 +1,9 @@
 /**
  * The benchmark and gallery page for equation panels (built by bench/equations/run.mjs).
- * `?scenario=<name>` mounts a lesson-like set of panels and exposes `window.bench.run(n)`, which
- * drives n control changes and returns each update's main-thread cost (panel update plus the
- * style and layout it causes). `?gallery=1` shows one panel in each mode for screenshots.
+ * `?scenario=<name>` mounts a lesson-like set of panels and exposes `window.bench.runTasks(n)`,
+ * which drives n control changes, one task each, and resolves to each update's main-thread cost
+ * (panel update plus the style and layout it causes). `?gallery=1` shows one panel in each mode
+ * for screenshots.
  */
 import {
   axisAngleQuat,
@@ -58,9 +59,8 @@ const SCENARIOS: Record<string, (s: number) => EquationView[]> = {
 declare global {
   interface Window {
     bench: {
-      run(n: number): number[];
       /**
-       * The same changes, one macrotask each (like input events), marked `eqp-update` for traces;
+       * n control changes, one macrotask each (like input events), marked `eqp-update` for traces;
        * resolves to each change's cost in ms (panel update plus the style and layout it causes).
        */
       runTasks?(n: number): Promise<number[]>;
@@ -95,19 +95,6 @@ if (scenario && SCENARIOS[scenario]) {
   window.bench = {
     ready: true,
     renders: () => panels.panels.reduce((sum, p) => sum + p.renders, 0),
-    run(n) {
-      const costs: number[] = [];
-      for (let i = 1; i <= n; i++) {
-        // A slider with 0.01 steps dragged back and forth.
-        const s = (i % 200 < 100 ? i % 100 : 100 - (i % 100)) / 100;
-        const t0 = performance.now();
-        panels.update(s);
-        // Style and layout are main-thread work caused by the update: force them inside the timing.
-        void document.body.offsetHeight;
-        costs.push(performance.now() - t0);
-      }
-      return costs;
-    },
     async rest() {
       const from = idleCosts.length;
       // The panels rest 400 ms after the last change, then wait for idle time (at most 300 ms).
@@ -151,5 +138,5 @@ if (scenario && SCENARIOS[scenario]) {
   createEquationPanel(host, view, { mode: 'substituted', printed: true });
   heading('A matrix, as printed (§3.1 R_z)');
   createEquationPanel(host, axisMatrix('z', deg(30)), { printed: true });
-  window.bench = { ready: true, run: () => [], renders: () => 0 };
+  window.bench = { ready: true, renders: () => 0 };
 }

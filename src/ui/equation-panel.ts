@@ -520,11 +520,13 @@ function whenRested(last: () => number, work: () => void): () => void {
   const left = () => Math.min(last() + SETTLE_MS, start + MAX_WAIT_MS) - performance.now();
   const wait = (ms: number) => {
     timer = setTimeout(() => {
-      if (left() > 1) return wait(left());
+      const more = left();
+      if (more > 1) return wait(more);
       cancelIdle = whenIdle(() => {
         cancelIdle = null;
         // The controls may have moved again while this waited for idle time.
-        if (left() > 1) wait(left());
+        const again = left();
+        if (again > 1) wait(again);
         else work();
       });
     }, ms);

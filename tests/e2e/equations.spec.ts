@@ -4,9 +4,19 @@
  * entry with working links, and KaTeX stays off the home page.
  */
 import { ERRATA, deepLink } from '../../src/equations/errata';
+import type { Page } from '@playwright/test';
 import { expect, openLesson, settledHash, test } from './fixtures';
 
 const VERMILLION = 'rgb(213, 94, 0)';
+
+/** The cross-product lesson's Eq 3 math area, in the reading column. */
+const eq3Math = (p: Page) => p.locator('.lesson-text .eqp[data-eq="eq3"] .eqp-math').first();
+
+/** A screenshot of Eq 3 as drawn, once the fonts are in. */
+async function eq3Shot(p: Page): Promise<Buffer> {
+  await p.evaluate(() => document.fonts.ready);
+  return eq3Math(p).locator('.katex-display').screenshot({ animations: 'disabled' });
+}
 
 test.describe('equation panels', () => {
   test('the Eq 3 panel re-renders with the new numbers when a vector control changes', async ({
@@ -33,16 +43,14 @@ test.describe('equation panels', () => {
     browser,
   }) => {
     await openLesson(page, 'cross-product', { query: 'q=1,2,3&r=-2,1,0.5' });
-    const math = (p: typeof page) =>
-      p.locator('.lesson-text .eqp[data-eq="eq3"] .eqp-math').first();
-    await expect(math(page)).toContainText('5.00k');
-    const renders = await math(page).getAttribute('data-renders');
+    await expect(eq3Math(page)).toContainText('5.00k');
+    const renders = await eq3Math(page).getAttribute('data-renders');
     // x1 = −5: x1 turns into the factor (−5.00), and the k term x1 y2 − x2 y1 = −5 + 4 = −1 turns
     // its sign, so its "+" becomes "−".
     await page.locator('input[name="q-x"]').fill('-5');
-    await expect(math(page).locator('.katex-html')).toContainText('(−5.00)');
-    await expect(math(page).locator('.katex-html')).toContainText('−3.50j−1.00k');
-    expect(await math(page).getAttribute('data-renders')).toBe(renders);
+    await expect(eq3Math(page).locator('.katex-html')).toContainText('(−5.00)');
+    await expect(eq3Math(page).locator('.katex-html')).toContainText('−3.50j−1.00k');
+    expect(await eq3Math(page).getAttribute('data-renders')).toBe(renders);
 
     const fresh = await browser.newPage({ viewport: page.viewportSize()! });
     await fresh.goto(`./${await settledHash(page)}`);
@@ -50,17 +58,13 @@ test.describe('equation panels', () => {
       'data-ready',
       'true',
     );
-    await expect(math(fresh).locator('.katex-html')).toContainText('−3.50j−1.00k');
-    const shot = async (p: typeof page) => {
-      await p.evaluate(() => document.fonts.ready);
-      return math(p).locator('.katex-display').screenshot({ animations: 'disabled' });
-    };
+    await expect(eq3Math(fresh).locator('.katex-html')).toContainText('−3.50j−1.00k');
     // Numbers that got narrower keep their room until the controls rest.
-    await expect(math(page)).not.toHaveAttribute('data-settling');
-    expect((await shot(page)).equals(await shot(fresh))).toBe(true);
+    await expect(eq3Math(page)).not.toHaveAttribute('data-settling');
+    expect((await eq3Shot(page)).equals(await eq3Shot(fresh))).toBe(true);
     // The screen-reader MathML is rebuilt once the controls rest, to the same tree.
     const mathml = (p: typeof page) =>
-      math(p)
+      eq3Math(p)
         .locator('.katex-mathml')
         .evaluate((e) => e.innerHTML);
     await expect.poll(() => mathml(page)).toBe(await mathml(fresh));
@@ -72,13 +76,11 @@ test.describe('equation panels', () => {
     browser,
   }) => {
     await openLesson(page, 'cross-product', { query: 'q=0.5,2,3&r=-2,1,0.5' });
-    const math = (p: typeof page) =>
-      p.locator('.lesson-text .eqp[data-eq="eq3"] .eqp-math').first();
-    await expect(math(page).locator('.katex-html')).toContainText('0.500');
+    await expect(eq3Math(page).locator('.katex-html')).toContainText('0.500');
     // On screen: a panel out of view catches up only when the controls rest.
-    await math(page).scrollIntoViewIfNeeded();
+    await eq3Math(page).scrollIntoViewIfNeeded();
     // Record, as it happens, each atom drawn narrower than its room (the gap, while settling).
-    await math(page).evaluate((area) => {
+    await eq3Math(page).evaluate((area) => {
       const w = window as unknown as { gaps: string[][] };
       w.gaps = [];
       new MutationObserver(() => {
@@ -91,11 +93,11 @@ test.describe('equation panels', () => {
       }).observe(area, { attributes: true, attributeFilter: ['data-settling'] });
     });
     const gaps = () => page.evaluate(() => (window as unknown as { gaps: string[][] }).gaps.flat());
-    const renders = await math(page).getAttribute('data-renders');
+    const renders = await eq3Math(page).getAttribute('data-renders');
 
     // One change, x1 from 0.500 to 1.00: drawn at its own width at once, with no KaTeX render.
     await page.locator('input[name="q-x"]').fill('1');
-    await expect(math(page).locator('.katex-html')).toContainText('1.00⋅1.00');
+    await expect(eq3Math(page).locator('.katex-html')).toContainText('1.00⋅1.00');
     await page.waitForTimeout(600);
     expect(await gaps()).toEqual([]);
 
@@ -108,18 +110,14 @@ test.describe('equation panels', () => {
       }
     });
     await expect.poll(gaps).toContain('1.00<0.700');
-    expect(await math(page).getAttribute('data-renders')).toBe(renders);
+    expect(await eq3Math(page).getAttribute('data-renders')).toBe(renders);
     // At rest every number has the width of its digits again, and the panel looks exactly like
     // the same state rendered afresh.
-    await expect(math(page)).not.toHaveAttribute('data-settling');
+    await expect(eq3Math(page)).not.toHaveAttribute('data-settling');
     const fresh = await browser.newPage({ viewport: page.viewportSize()! });
     await fresh.goto(`./${await settledHash(page)}`);
-    await expect(math(fresh).locator('.katex-html')).toContainText('1.00⋅1.00');
-    const shot = async (p: typeof page) => {
-      await p.evaluate(() => document.fonts.ready);
-      return math(p).locator('.katex-display').screenshot({ animations: 'disabled' });
-    };
-    expect((await shot(page)).equals(await shot(fresh))).toBe(true);
+    await expect(eq3Math(fresh).locator('.katex-html')).toContainText('1.00⋅1.00');
+    expect((await eq3Shot(page)).equals(await eq3Shot(fresh))).toBe(true);
     await fresh.close();
   });
 
