@@ -135,21 +135,37 @@ function applyValues(target: object, values: Values): void {
     assign(target as Record<string, unknown>, key, value);
 }
 
-const scratch: Numbers = [];
+/** What `encode` reads from a colour, vector or matrix, read here in place. */
+type Components = Partial<
+  Record<'isColor' | 'isVector2' | 'isVector3' | 'isVector4' | 'isMatrix3' | 'isMatrix4', boolean>
+> &
+  Partial<Record<'r' | 'g' | 'b' | 'x' | 'y' | 'z' | 'w', number>> & { elements?: Numbers };
 
-/** Whether `value` still equals what was sent as `sent`, without allocating. */
+/** Whether a colour, vector or matrix still has the components `c` that `encode` took from it. */
+function componentsEqual(value: unknown, c: Numbers): boolean {
+  if (value === null || typeof value !== 'object') return false;
+  const v = value as Components;
+  if (v.isColor) return c.length === 3 && v.r === c[0] && v.g === c[1] && v.b === c[2];
+  if (v.isVector2) return c.length === 2 && v.x === c[0] && v.y === c[1];
+  if (v.isVector3) return c.length === 3 && v.x === c[0] && v.y === c[1] && v.z === c[2];
+  if (v.isVector4)
+    return c.length === 4 && v.x === c[0] && v.y === c[1] && v.z === c[2] && v.w === c[3];
+  const e = v.isMatrix3 || v.isMatrix4 ? v.elements : undefined;
+  if (!e || e.length !== c.length) return false;
+  for (let i = 0; i < c.length; i++) if (e[i] !== c[i]) return false;
+  return true;
+}
+
+/**
+ * Whether `value` still equals what was sent as `sent`. It runs for every property of every
+ * material on every frame, so it allocates nothing: garbage there made the page collect it about
+ * once every ten inputs, a millisecond and a half each time.
+ */
 function unchanged(value: unknown, sent: Value | undefined): boolean {
   if (sent === undefined) return false;
   if (sent === null || typeof sent !== 'object')
     return value === sent || (Number.isNaN(value) && Number.isNaN(sent));
-  const v = value as { toArray?: (out: Numbers) => Numbers } | null;
-  if (!v?.toArray) return false;
-  scratch.length = 0;
-  v.toArray(scratch);
-  const c = sent.components;
-  if (scratch.length !== c.length) return false;
-  for (let i = 0; i < c.length; i++) if (scratch[i] !== c[i]) return false;
-  return true;
+  return componentsEqual(value, sent.components);
 }
 
 /** Whether every value in `sent` still holds on `target` (the per-frame check: no allocation). */
@@ -170,8 +186,9 @@ interface Looks {
 const SKIPPED = new Set(['version', 'uuid', 'name', 'type', 'userData', 'uniforms', 'defines']);
 
 /** The `value` of each uniform, as an object that `valuesUnchanged` and `applyValues` can read. */
-const uniformValues = (material: THREE.Material): Record<string, THREE.IUniform> =>
-  (material as THREE.ShaderMaterial).uniforms ?? {};
+const NO_UNIFORMS: Readonly<Record<string, THREE.IUniform>> = Object.freeze({});
+const uniformValues = (material: THREE.Material): Readonly<Record<string, THREE.IUniform>> =>
+  (material as THREE.ShaderMaterial).uniforms ?? NO_UNIFORMS;
 
 function looksOf(material: THREE.Material): Looks {
   const props: Values = {};
@@ -189,11 +206,31 @@ function looksOf(material: THREE.Material): Looks {
   return { props, uniforms };
 }
 
-function looksUnchanged(material: THREE.Material, sent: Looks): boolean {
-  if (!valuesUnchanged(material, sent.props)) return false;
+/**
+ * What was sent of a material's looks, as parallel lists: walking them is the per-frame check of
+ * every material, and it is several times faster than walking the keys of `Looks.props`.
+ */
+interface LooksCheck {
+  readonly keys: readonly string[];
+  readonly values: readonly Value[];
+  readonly uniformNames: readonly string[];
+  readonly uniformValues: readonly Value[];
+}
+
+const looksCheck = (looks: Looks): LooksCheck => ({
+  keys: Object.keys(looks.props),
+  values: Object.values(looks.props),
+  uniformNames: Object.keys(looks.uniforms),
+  uniformValues: Object.values(looks.uniforms),
+});
+
+function looksUnchanged(material: THREE.Material, sent: LooksCheck): boolean {
+  const record = material as unknown as Record<string, unknown>;
+  for (let i = 0; i < sent.keys.length; i++)
+    if (!unchanged(record[sent.keys[i]!], sent.values[i])) return false;
   const uniforms = uniformValues(material);
-  for (const name in sent.uniforms)
-    if (!unchanged(uniforms[name]?.value, sent.uniforms[name])) return false;
+  for (let i = 0; i < sent.uniformNames.length; i++)
+    if (!unchanged(uniforms[sent.uniformNames[i]!]?.value, sent.uniformValues[i])) return false;
   return true;
 }
 
@@ -252,22 +289,57 @@ function kindOf(object: THREE.Object3D): ObjectKind {
 // Writer (main thread)
 
 interface SentAttribute {
+  readonly name: string;
   readonly attribute: THREE.BufferAttribute;
   version: number;
   readonly length: number;
 }
 
+// Each record keeps the number of the last frame that saw it: what a frame did not see has left
+// the scene. (A set of what each frame saw would be garbage on every frame.)
 interface SentGeometry {
   readonly geometry: THREE.BufferGeometry;
-  /** Each attribute as it was sent, with its version then. */
-  readonly attributes: Map<string, SentAttribute>;
+  /** Each attribute as it was sent, in `geometry.attributes` order, with its version then. */
+  readonly attributes: SentAttribute[];
   index: SentAttribute | null;
   range: readonly [number, number];
+  seen: number;
+}
+
+interface SentMaterial {
+  readonly material: THREE.Material;
+  readonly version: number;
+  looks: LooksCheck;
+  seen: number;
 }
 
 interface SentObject {
   readonly object: THREE.Object3D;
   state: ObjectState;
+  seen: number;
+}
+
+const sentAttribute = (name: string, attribute: THREE.BufferAttribute): SentAttribute => ({
+  name,
+  attribute,
+  version: attribute.version,
+  length: attribute.array.length,
+});
+
+/** Whether `geometry` has other attributes or index than were sent, or arrays of other lengths. */
+function structureChanged(geometry: THREE.BufferGeometry, sent: SentGeometry): boolean {
+  const index = geometry.index;
+  if ((sent.index?.attribute ?? null) !== index) return true;
+  if (index && sent.index!.length !== index.array.length) return true;
+  let i = 0;
+  for (const name in geometry.attributes) {
+    const was = sent.attributes[i++];
+    const a = geometry.attributes[name] as THREE.BufferAttribute;
+    // A new array of another length cannot be written into the worker's buffer.
+    if (!was || was.name !== name || was.attribute !== a || was.length !== a.array.length)
+      return true;
+  }
+  return i !== sent.attributes.length;
 }
 
 export interface MirrorWriter {
@@ -366,151 +438,138 @@ function materialJson(material: THREE.Material): object {
 export function createMirrorWriter(scene: THREE.Scene, camera: THREE.Camera): MirrorWriter {
   const objects = new Map<Id, SentObject>();
   const geometries = new Map<Id, SentGeometry>();
-  const materials = new Map<Id, { material: THREE.Material; version: number; looks: Looks }>();
+  const materials = new Map<Id, SentMaterial>();
+  let stamp = 0;
+  let ops: MirrorOp[] = [];
+
+  const syncGeometry = (geometry: THREE.BufferGeometry): void => {
+    const sent = geometries.get(geometry.uuid);
+    if (sent?.seen === stamp) return;
+    if (!sent || structureChanged(geometry, sent)) {
+      ops.push({ op: 'geometry', data: geometryData(geometry) });
+      const index = geometry.index;
+      geometries.set(geometry.uuid, {
+        geometry,
+        attributes: Object.entries(geometry.attributes).map(([name, a]) =>
+          sentAttribute(name, a as THREE.BufferAttribute),
+        ),
+        index: index ? sentAttribute('', index) : null,
+        range: [geometry.drawRange.start, geometry.drawRange.count],
+        seen: stamp,
+      });
+      return;
+    }
+    sent.seen = stamp;
+    for (const was of sent.attributes) {
+      if (was.version === was.attribute.version) continue;
+      was.version = was.attribute.version;
+      ops.push({
+        op: 'attribute',
+        geometry: geometry.uuid,
+        name: was.name,
+        array: (was.attribute.array as TypedArray).slice(),
+      });
+    }
+    if (sent.index && sent.index.version !== sent.index.attribute.version) {
+      sent.index.version = sent.index.attribute.version;
+      ops.push({
+        op: 'attribute',
+        geometry: geometry.uuid,
+        name: '',
+        array: (sent.index.attribute.array as TypedArray).slice(),
+      });
+    }
+    const { start, count } = geometry.drawRange;
+    if (sent.range[0] !== start || sent.range[1] !== count) {
+      sent.range = [start, count];
+      ops.push({ op: 'drawRange', geometry: geometry.uuid, range: sent.range });
+    }
+  };
+
+  const syncMaterial = (material: THREE.Material): void => {
+    const sent = materials.get(material.uuid);
+    if (sent?.seen === stamp) return;
+    if (!sent || sent.material !== material || sent.version !== material.version) {
+      // New, or `needsUpdate` (defines or shaders changed): rebuilt in the worker.
+      const looks = looksOf(material);
+      ops.push({ op: 'material', id: material.uuid, json: materialJson(material), looks });
+      materials.set(material.uuid, {
+        material,
+        version: material.version,
+        looks: looksCheck(looks),
+        seen: stamp,
+      });
+      return;
+    }
+    sent.seen = stamp;
+    if (!looksUnchanged(material, sent.looks)) {
+      const looks = looksOf(material);
+      sent.looks = looksCheck(looks);
+      ops.push({ op: 'materialValues', id: material.uuid, looks });
+    }
+  };
+
+  const visit = (object: THREE.Object3D, parent: Id): void => {
+    const drawable = object as Partial<THREE.Mesh> & THREE.Object3D;
+    const geometry = drawable.geometry ?? null;
+    const material = drawable.material ?? null;
+    const sent = objects.get(object.uuid);
+    const isNew = !sent || sent.object !== object;
+    // Checked before anything of it is recorded as sent, so a refusal leaves no half-sent state.
+    const kind = isNew ? kindOf(object) : null;
+    const hook = isNew ? hookOf(object) : null;
+    if (geometry) syncGeometry(geometry);
+    if (Array.isArray(material)) for (const m of material) syncMaterial(m);
+    else if (material) syncMaterial(material);
+    if (isNew || !stateUnchanged(object, parent, sent.state)) {
+      const state: ObjectState = {
+        parent,
+        matrix: object.matrix.elements.slice(),
+        visible: object.visible,
+        renderOrder: object.renderOrder,
+        frustumCulled: object.frustumCulled,
+        geometry: geometry?.uuid ?? null,
+        material: Array.isArray(material) ? material.map((m) => m.uuid) : (material?.uuid ?? null),
+        light: lightValues(object),
+      };
+      if (isNew) {
+        ops.push({ op: 'add', id: object.uuid, kind: kind!, name: object.name, hook, state });
+        objects.set(object.uuid, { object, state, seen: stamp });
+      } else {
+        ops.push({ op: 'update', id: object.uuid, state });
+        sent.state = state;
+      }
+    }
+    if (sent && !isNew) sent.seen = stamp;
+    const children = object.children;
+    for (let i = 0; i < children.length; i++) visit(children[i]!, object.uuid);
+  };
 
   return {
     frame() {
       scene.updateMatrixWorld();
       camera.updateMatrixWorld();
-      const ops: MirrorOp[] = [];
-      const seenObjects = new Set<Id>();
-      const seenGeometries = new Set<Id>();
-      const seenMaterials = new Set<Id>();
-
-      const syncGeometry = (geometry: THREE.BufferGeometry): void => {
-        seenGeometries.add(geometry.uuid);
-        const sent = geometries.get(geometry.uuid);
-        const attributes = Object.entries(geometry.attributes) as [string, THREE.BufferAttribute][];
-        const structural =
-          !sent ||
-          sent.attributes.size !== attributes.length ||
-          attributes.some(([name, a]) => {
-            const was = sent.attributes.get(name);
-            // A new array of another length cannot be written into the worker's buffer.
-            return was?.attribute !== a || was.length !== a.array.length;
-          }) ||
-          (sent.index?.attribute ?? null) !== geometry.index ||
-          (geometry.index !== null && sent.index?.length !== geometry.index.array.length);
-        if (structural) {
-          ops.push({ op: 'geometry', data: geometryData(geometry) });
-          geometries.set(geometry.uuid, {
-            geometry,
-            attributes: new Map(
-              attributes.map(([name, a]) => [
-                name,
-                { attribute: a, version: a.version, length: a.array.length },
-              ]),
-            ),
-            index: geometry.index
-              ? {
-                  attribute: geometry.index,
-                  version: geometry.index.version,
-                  length: geometry.index.array.length,
-                }
-              : null,
-            range: [geometry.drawRange.start, geometry.drawRange.count],
-          });
-          return;
-        }
-        for (const [name, a] of attributes) {
-          const was = sent.attributes.get(name)!;
-          if (was.version === a.version) continue;
-          was.version = a.version;
-          ops.push({
-            op: 'attribute',
-            geometry: geometry.uuid,
-            name,
-            array: (a.array as TypedArray).slice(),
-          });
-        }
-        if (sent.index && sent.index.version !== sent.index.attribute.version) {
-          sent.index.version = sent.index.attribute.version;
-          ops.push({
-            op: 'attribute',
-            geometry: geometry.uuid,
-            name: '',
-            array: (sent.index.attribute.array as TypedArray).slice(),
-          });
-        }
-        const { start, count } = geometry.drawRange;
-        if (sent.range[0] !== start || sent.range[1] !== count) {
-          sent.range = [start, count];
-          ops.push({ op: 'drawRange', geometry: geometry.uuid, range: sent.range });
-        }
-      };
-
-      const syncMaterial = (material: THREE.Material): void => {
-        if (seenMaterials.has(material.uuid)) return;
-        seenMaterials.add(material.uuid);
-        const sent = materials.get(material.uuid);
-        if (!sent || sent.material !== material || sent.version !== material.version) {
-          // New, or `needsUpdate` (defines or shaders changed): rebuilt in the worker.
-          const looks = looksOf(material);
-          ops.push({ op: 'material', id: material.uuid, json: materialJson(material), looks });
-          materials.set(material.uuid, { material, version: material.version, looks });
-        } else if (!looksUnchanged(material, sent.looks)) {
-          const looks = looksOf(material);
-          ops.push({ op: 'materialValues', id: material.uuid, looks });
-          sent.looks = looks;
-        }
-      };
-
-      const visit = (object: THREE.Object3D, parent: Id): void => {
-        seenObjects.add(object.uuid);
-        const drawable = object as Partial<THREE.Mesh> & THREE.Object3D;
-        const geometry = drawable.geometry ?? null;
-        const material = drawable.material ?? null;
-        const sent = objects.get(object.uuid);
-        const isNew = !sent || sent.object !== object;
-        // Checked before anything of it is recorded as sent, so a refusal leaves no half-sent state.
-        const kind = isNew ? kindOf(object) : null;
-        const hook = isNew ? hookOf(object) : null;
-        if (geometry) syncGeometry(geometry);
-        if (Array.isArray(material)) material.forEach(syncMaterial);
-        else if (material) syncMaterial(material);
-        if (!isNew && stateUnchanged(object, parent, sent.state)) {
-          for (const child of object.children) visit(child, object.uuid);
-          return;
-        }
-        const state: ObjectState = {
-          parent,
-          matrix: object.matrix.elements.slice(),
-          visible: object.visible,
-          renderOrder: object.renderOrder,
-          frustumCulled: object.frustumCulled,
-          geometry: geometry?.uuid ?? null,
-          material: Array.isArray(material)
-            ? material.map((m) => m.uuid)
-            : (material?.uuid ?? null),
-          light: lightValues(object),
-        };
-        if (isNew) {
-          ops.push({ op: 'add', id: object.uuid, kind: kind!, name: object.name, hook, state });
-          objects.set(object.uuid, { object, state });
-        } else {
-          ops.push({ op: 'update', id: object.uuid, state });
-          sent.state = state;
-        }
-        for (const child of object.children) visit(child, object.uuid);
-      };
-      for (const child of scene.children) visit(child, scene.uuid);
+      stamp += 1;
+      ops = [];
+      const children = scene.children;
+      for (let i = 0; i < children.length; i++) visit(children[i]!, scene.uuid);
 
       // Whatever left the scene since the last frame (the worker drops a node with its subtree).
-      for (const [id] of objects) {
-        if (seenObjects.has(id)) continue;
+      objects.forEach((sent, id) => {
+        if (sent.seen === stamp) return;
         objects.delete(id);
         ops.push({ op: 'remove', id });
-      }
-      for (const [id] of geometries) {
-        if (seenGeometries.has(id)) continue;
+      });
+      geometries.forEach((sent, id) => {
+        if (sent.seen === stamp) return;
         geometries.delete(id);
         ops.push({ op: 'dropGeometry', id });
-      }
-      for (const [id] of materials) {
-        if (seenMaterials.has(id)) continue;
+      });
+      materials.forEach((sent, id) => {
+        if (sent.seen === stamp) return;
         materials.delete(id);
         ops.push({ op: 'dropMaterial', id });
-      }
+      });
 
       const background = scene.background as THREE.Color | null;
       return {

@@ -190,6 +190,51 @@ describe('the render-worker mirror', () => {
     expect((copy.material as THREE.MeshStandardMaterial).flatShading).toBe(true);
   });
 
+  it('follows each kind of uniform and material value in place, and sends a shared material once', () => {
+    const { scene, root, reader, send } = setup();
+    const shared = new THREE.ShaderMaterial({
+      uniforms: {
+        tint: { value: new THREE.Color(0.2, 0.4, 0.6) },
+        size: { value: 1.5 },
+        offset: { value: new THREE.Vector2(0.25, -0.25) },
+        clip: { value: new THREE.Vector4(0, 0, 1, 1) },
+        basis: { value: new THREE.Matrix3() },
+      },
+      vertexShader: 'void main() { gl_Position = vec4(0.0); }',
+      fragmentShader: 'void main() { gl_FragColor = vec4(1.0); }',
+    });
+    const a = new THREE.Mesh(new THREE.PlaneGeometry(), shared);
+    const b = new THREE.Mesh(new THREE.PlaneGeometry(), shared);
+    root.add(a, b);
+    let frame = send();
+    expect(frame.ops.filter((op) => op.op === 'material' && op.id === shared.uuid)).toHaveLength(1);
+    const copy = (byId(reader.scene).get(a.uuid) as THREE.Mesh).material as THREE.ShaderMaterial;
+    expect(copy).toBe((byId(reader.scene).get(b.uuid) as THREE.Mesh).material);
+    const changes: [string, () => void, (u: THREE.ShaderMaterial['uniforms']) => unknown][] = [
+      ['colour', () => shared.uniforms.tint!.value.setRGB(0.3, 0.4, 0.6), (u) => u.tint!.value.r],
+      ['number', () => (shared.uniforms.size!.value = 2.5), (u) => u.size!.value],
+      ['vector2', () => shared.uniforms.offset!.value.setY(0.75), (u) => u.offset!.value.y],
+      ['vector4', () => shared.uniforms.clip!.value.setW(0.5), (u) => u.clip!.value.w],
+      [
+        'matrix',
+        () => shared.uniforms.basis!.value.elements.splice(4, 1, 2),
+        (u) => u.basis!.value.elements[4],
+      ],
+    ];
+    for (const [kind, change, read] of changes) {
+      change();
+      frame = send();
+      expect(kinds(frame.ops), kind).toEqual(['materialValues']);
+      expect(read(copy.uniforms), kind).toBe(read(shared.uniforms));
+      expect(kinds(send().ops), `${kind}, then nothing`).toEqual([]);
+    }
+    shared.opacity = 0.5;
+    shared.depthTest = false;
+    expect(kinds(send().ops)).toEqual(['materialValues']);
+    expect([copy.opacity, copy.depthTest]).toEqual([0.5, false]);
+    expectSameDrawing(scene, reader.scene);
+  });
+
   it('hides, shows and removes objects, and drops what no object uses any more', () => {
     const { scene, root, trail, reader, send } = setup();
     send();
