@@ -12,8 +12,8 @@
  */
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import { createAxes } from './axes';
+import { createLabelLayer, type LabelLayer } from './label-layer';
 import { createMirrorWriter, type MirrorFrame } from './mirror';
 import { CONTEXT_ATTRIBUTES, type FromRenderWorker, type ToRenderWorker } from './render-protocol';
 
@@ -353,7 +353,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
   scene.add(axes);
 
   let canvas = document.createElement('canvas');
-  let labels: CSS2DRenderer | null = null;
+  let labels: LabelLayer | null = null;
   let controls: OrbitControls | null = null;
   let observer: ResizeObserver | null = null;
   let disposed = false;
@@ -541,7 +541,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
       root.append(drawing);
     }
 
-    labels = new CSS2DRenderer();
+    labels = createLabelLayer();
     labels.domElement.className = 'stage-labels';
     labels.domElement.setAttribute('aria-hidden', 'true');
     root.append(labels.domElement);

@@ -1,0 +1,107 @@
+/**
+ * The stage's label layer places CSS labels again only when one could have moved: the camera, the
+ * size, or a label's position, anchor, layers or visibility changed.
+ */
+import * as THREE from 'three';
+import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { createLabelLayer } from '../../src/render/label-layer';
+
+/** Just enough of an element for CSS2DRenderer: it counts the writes of `style.transform`. */
+function fakeElement(): HTMLElement & { transforms: number } {
+  const target: Record<string, unknown> = {};
+  const element = {
+    transforms: 0,
+    parentNode: null as unknown,
+    children: [] as unknown[],
+    style: new Proxy(target, {
+      set(t, key, value) {
+        if (key === 'transform') element.transforms += 1;
+        t[key as string] = value;
+        return true;
+      },
+    }),
+    setAttribute() {},
+    appendChild(child: { parentNode: unknown }) {
+      child.parentNode = element;
+      element.children.push(child);
+    },
+    remove() {},
+  };
+  return element as unknown as HTMLElement & { transforms: number };
+}
+
+describe('createLabelLayer', () => {
+  beforeEach(() => {
+    vi.stubGlobal('document', { createElement: () => fakeElement() });
+  });
+  afterEach(() => vi.unstubAllGlobals());
+
+  const setup = () => {
+    const scene = new THREE.Scene();
+    const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 100);
+    camera.position.set(0, 0, 5);
+    camera.updateMatrixWorld();
+    const element = fakeElement();
+    const label = new CSS2DObject(element);
+    const group = new THREE.Group();
+    group.add(label);
+    scene.add(group);
+    scene.updateMatrixWorld();
+    const layer = createLabelLayer();
+    layer.setSize(400, 300);
+    return { scene, camera, label, group, element, layer };
+  };
+
+  it('places the labels on the first render and not again while nothing moved', () => {
+    const { scene, camera, element, layer } = setup();
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(1);
+    layer.render(scene, camera);
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(1);
+  });
+
+  it('places them again when the camera turns, the figure is resized or a label moves', () => {
+    const { scene, camera, group, element, layer } = setup();
+    layer.render(scene, camera);
+    camera.position.set(1, 0, 5);
+    camera.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(2);
+    layer.setSize(500, 300);
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(3);
+    // A parent that moves moves the label: the label's world position is what counts.
+    group.position.x = 0.5;
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(4);
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(4);
+  });
+
+  it('hides a label whose parent is hidden, and places it again when it is shown', () => {
+    const { scene, camera, group, element, layer } = setup();
+    layer.render(scene, camera);
+    group.visible = false;
+    layer.render(scene, camera);
+    expect(element.style.display).toBe('none');
+    group.visible = true;
+    layer.render(scene, camera);
+    expect(element.style.display).toBe('');
+    expect(element.transforms).toBe(2);
+  });
+
+  it('places a label added to the scene, and one whose anchor changed', () => {
+    const { scene, camera, label, element, layer } = setup();
+    layer.render(scene, camera);
+    const other = fakeElement();
+    scene.add(new CSS2DObject(other));
+    layer.render(scene, camera);
+    expect(other.transforms).toBe(1);
+    label.center.set(0, 0);
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(3);
+  });
+});
