@@ -237,28 +237,6 @@ function createWorkerPainter(
   let pending = false;
   let disposed = false;
 
-  const post = (): void => {
-    // This frame is taken now, so it carries whatever changed since it was asked for.
-    pending = false;
-    if (disposed) return;
-    let frame: MirrorFrame;
-    try {
-      frame = mirror.frame();
-    } catch (error) {
-      inFlight = false;
-      events.failed(String((error as Error)?.message ?? error));
-      return;
-    }
-    // Nothing moved: the worker's canvas already shows this (a frame asked for during load, say).
-    if (last && frame.ops.length === 0 && sameFrame(frame, last, size, lastSize)) {
-      inFlight = false;
-      return;
-    }
-    last = frame;
-    lastSize = size;
-    send({ type: 'frame', frame, size });
-  };
-
   const paint = (): void => {
     if (disposed) return;
     // One frame in flight: while the worker draws, changes wait and go out together in the next.
@@ -266,10 +244,26 @@ function createWorkerPainter(
       pending = true;
       return;
     }
+    pending = false;
+    let frame: MirrorFrame;
+    try {
+      frame = mirror.frame();
+    } catch (error) {
+      events.failed(String((error as Error)?.message ?? error));
+      return;
+    }
+    // Nothing moved: the worker's canvas already shows this (a frame asked for during load, say).
+    if (last && frame.ops.length === 0 && sameFrame(frame, last, size, lastSize)) return;
+    last = frame;
+    lastSize = size;
     inFlight = true;
-    // Sent in a task after this frame's style, layout and paint: the worker's drawing (and the
-    // software renderer's threads) then do not compete with them for the CPU.
-    setTimeout(post, 0);
+    // Taken now, while the page's thread has the CPU to itself, and sent in a task after this
+    // frame's style, layout and paint: the worker's drawing (and the software renderer's threads)
+    // then do not compete with them for the CPU.
+    const message: ToRenderWorker = { type: 'frame', frame, size };
+    setTimeout(() => {
+      if (!disposed) send(message);
+    }, 0);
   };
 
   worker.addEventListener('message', (event: MessageEvent<FromRenderWorker>) => {
