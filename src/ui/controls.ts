@@ -67,13 +67,17 @@ export function createSlider(options: SliderOptions): Slider {
   const format = options.format ?? ((v: number) => v.toFixed(digits));
   const unit = options.unit ?? '';
 
+  // Lessons set the slider back to the value it just reported: a rewrite of the same text would
+  // still replace its text node and lay the row out again, on every step of a drag.
   const show = (value: number): void => {
     const text = minus(format(value)) + unit;
+    if (output.textContent === text) return;
     output.textContent = text;
     input.setAttribute('aria-valuetext', text);
   };
   const set = (value: number): void => {
-    input.value = String(value);
+    const raw = String(value);
+    if (input.value !== raw) input.value = raw;
     show(Number(input.value));
   };
   set(options.value);
