@@ -57,29 +57,39 @@ export function whenIdle(work: () => void): () => void {
 }
 
 /**
- * Text in the prose that follows the controls (`set(node, text)`). On screen (or within 200 px of
- * it) a node is written at once. Off screen it is written when the controls rest, or when it
- * scrolls into view: a text change anywhere in a long page costs that page a relayout and repaint,
- * and nobody reads a number they cannot see while they drag.
+ * Views that follow the controls: numbers in the prose, a chart's cursor. A view on screen (or
+ * within 200 px of it) is updated at once. Off screen, its latest update waits until the controls
+ * rest or it scrolls into view: a change anywhere in a long page costs that page a relayout and
+ * repaint, and nobody reads a number they cannot see while they drag.
  */
-export interface LiveText {
+export interface LiveViews {
+  /** Sets the text of `node`. */
   set(node: HTMLElement, text: string): void;
+  /**
+   * Runs `update`, which changes only `node` and what is inside it, now if `node` is on screen,
+   * and later if it is not. A later update of the same node replaces one still waiting.
+   */
+  run(node: HTMLElement, update: () => void): void;
   dispose(): void;
 }
 
-export function createLiveText(): LiveText {
-  const pending = new Map<HTMLElement, string>();
+/** A text to write, or an update to run (a text needs no closure: `set` runs on every step). */
+type Update = string | (() => void);
+
+export function createLiveViews(): LiveViews {
+  const pending = new Map<HTMLElement, Update>();
   const visible = new WeakMap<HTMLElement, boolean>();
   let lastChange = 0;
   let cancel: (() => void) | null = null;
 
-  const write = (node: HTMLElement, text: string): void => {
-    if (node.textContent !== text) node.textContent = text;
+  const apply = (node: HTMLElement, update: Update): void => {
+    if (typeof update !== 'string') update();
+    else if (node.textContent !== update) node.textContent = update;
   };
   const flush = (): void => {
     cancel?.();
     cancel = null;
-    for (const [node, text] of pending) write(node, text);
+    for (const [node, update] of pending) apply(node, update);
     pending.clear();
   };
   const observer =
@@ -89,10 +99,10 @@ export function createLiveText(): LiveText {
             for (const entry of entries) {
               const node = entry.target as HTMLElement;
               visible.set(node, entry.isIntersecting);
-              const text = pending.get(node);
-              if (entry.isIntersecting && text !== undefined) {
+              const update = pending.get(node);
+              if (entry.isIntersecting && update !== undefined) {
                 pending.delete(node);
-                write(node, text);
+                apply(node, update);
               }
             }
           },
@@ -100,29 +110,32 @@ export function createLiveText(): LiveText {
         )
       : null;
 
+  const schedule = (node: HTMLElement, update: Update): void => {
+    if (!observer) return apply(node, update);
+    if (!visible.has(node)) {
+      // Not seen by the observer yet: update now (its first answer comes after a frame).
+      visible.set(node, true);
+      observer.observe(node);
+    }
+    if (visible.get(node)) {
+      pending.delete(node);
+      return apply(node, update);
+    }
+    pending.set(node, update);
+    lastChange = performance.now();
+    cancel ??= whenRested(
+      () => lastChange,
+      () => {
+        cancel = null;
+        flush();
+      },
+      Infinity,
+    );
+  };
+
   return {
-    set(node, text) {
-      if (!observer) return write(node, text);
-      if (!visible.has(node)) {
-        // Not seen by the observer yet: write now (its first answer comes after a frame).
-        visible.set(node, true);
-        observer.observe(node);
-      }
-      if (visible.get(node)) {
-        pending.delete(node);
-        return write(node, text);
-      }
-      pending.set(node, text);
-      lastChange = performance.now();
-      cancel ??= whenRested(
-        () => lastChange,
-        () => {
-          cancel = null;
-          flush();
-        },
-        Infinity,
-      );
-    },
+    set: schedule,
+    run: schedule,
     dispose() {
       cancel?.();
       cancel = null;

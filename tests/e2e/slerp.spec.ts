@@ -42,10 +42,11 @@ test.describe('slerp lesson', () => {
   }) => {
     await openLesson(page, 'slerp');
     const cursor = page.locator('.slerp-chart-cursor');
-    const x0 = Number(await cursor.getAttribute('x1'));
+    const cursorX = async () => Number(await cursor.getAttribute('x1'));
+    const x0 = await cursorX();
     await setRange(page, 'slerp-t', 0.5);
-    const x1 = Number(await cursor.getAttribute('x1'));
-    expect(x1).toBeGreaterThan(x0);
+    // Below the fold, the chart and the readout catch up once the slider rests.
+    await expect.poll(cursorX).toBeGreaterThan(x0);
     await expect(page.locator('.slerp-readout')).toContainText('t = 0.500');
     await expect(page.locator('[data-eq="eq5"]')).toContainText('0.500');
     // Raw lerp's norm dips below 1 in the middle, and the text shows it live.
@@ -53,6 +54,33 @@ test.describe('slerp lesson', () => {
     const norm = Number(/\|q\| = ([\d.]+)/.exec(text ?? '')![1]);
     expect(norm).toBeLessThan(0.95);
     expect(norm).toBeGreaterThan(0.5);
+  });
+
+  test('a chart on screen moves its cursor with every step of t, not only when the slider rests', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    const chart = page.locator('.slerp-chart');
+    await chart.scrollIntoViewIfNeeded();
+    // Two frames: the visibility observer has answered by then.
+    await page.evaluate(
+      () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
+    );
+    for (const t of [0.2, 0.8]) {
+      // Set and read in one task: nothing here waits for the slider to rest.
+      const now = await page.getByTestId('slerp-t').evaluate((el, v) => {
+        const input = el as HTMLInputElement;
+        input.value = String(v);
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+        return {
+          x1: Number(document.querySelector('.slerp-chart-cursor')!.getAttribute('x1')),
+          readout: document.querySelector('.slerp-readout')!.textContent,
+        };
+      }, t);
+      // The plot spans x = 54 to 346 in the chart's viewBox.
+      expect(now.x1).toBeCloseTo(54 + 292 * t, 1);
+      expect(now.readout).toContain(`t = ${t.toFixed(3)}`);
+    }
   });
 
   test('the long-arc preset turns the shortest path off and shows the 250° arc; switching it on takes the 110° way', async ({

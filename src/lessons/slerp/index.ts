@@ -26,7 +26,7 @@ import {
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { renderTex } from '../../ui/katex';
 import { createQuatField, type QuatField } from '../../ui/quat-field';
-import { createLiveText } from '../../ui/rest';
+import { createLiveViews } from '../../ui/rest';
 import type { LessonContext, MountedLesson } from '../types';
 import { createChart } from './chart';
 import { eq5Panel, eq6Panel } from './equations';
@@ -579,11 +579,25 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const liveEls = new Map<string, HTMLElement>();
   for (const node of text.querySelectorAll<HTMLElement>('[data-live]'))
     liveEls.set(node.dataset.live!, node);
-  // Off-screen numbers in the prose wait for the controls to rest (see createLiveText).
-  const liveText = createLiveText();
+  // What is off screen (numbers in the prose, the panels, the chart) waits for the controls to
+  // rest, or to scroll into view (see createLiveViews).
+  const views = createLiveViews();
   const setLive = (name: string, value: string): void => {
     const node = liveEls.get(name);
-    if (node) liveText.set(node, value);
+    if (node) views.set(node, value);
+  };
+  /** Numbers in the prose that follow t: each text is worked out only when it is written. */
+  const proseFollowingT: [HTMLElement, () => void][] = [];
+  const followT = (name: string, text: () => string): void => {
+    const node = liveEls.get(name);
+    if (!node) return;
+    proseFollowingT.push([
+      node,
+      () => {
+        const next = text();
+        if (node.textContent !== next) node.textContent = next;
+      },
+    ]);
   };
 
   // ---------------------------------------------------------------------------------------------
@@ -635,33 +649,44 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     setLive('degenerate-text', degenerate);
   };
 
-  /** The scene and the chart cursor: cheap, every frame while playing. */
-  const renderMotion = (): void => {
-    scene.setT(state.t, interps, state.follow);
-    chart.setT(state.t);
-  };
-  /** The numbers in the text and panels: each causes layout, so playback refreshes them at 5 Hz. */
-  const renderNumbers = (): void => {
-    const lerpQ = interps[2]!.at(state.t);
-    const n = norm(lerpQ);
-    setLive(
-      'lerp-now',
-      `|q| = ${fmt(n)} and |q v q*|/|v| = ${fmt(n * n)} at t = ${state.t.toFixed(3)}`,
-    );
+  /** The lerp quaternion's norm at t: the rotated vector is its square times as long. */
+  const lerpNorm = (): number => norm(interps[2]!.at(state.t));
+  // Each made once: these run on every step of t, and only when their view is on screen.
+  const moveChart = (): void => chart.setT(state.t);
+  const writeReadout = (): void => {
+    const n = lerpNorm();
     readout.textContent = `t = ${state.t.toFixed(3)} · lerp |q| = ${fmt(n)}, so q v q* is ${fmt(n * n)} × as long · the model follows ${METHOD_LABELS[state.follow]}`;
+  };
+  const updateEq5 = (): void => eq5Panels.update(state);
+  const updateEq6 = (): void => eq6Panels.update(state);
+  followT('lerp-now', () => {
+    const n = lerpNorm();
+    return `|q| = ${fmt(n)} and |q v q*|/|v| = ${fmt(n * n)} at t = ${state.t.toFixed(3)}`;
+  });
+  followT('mat-det', () => {
     const r0 = toMatrix(state.q0);
     const r1 = toMatrix(state.q1);
     const mixed = r0.map((a, i) => (1 - state.t) * a + state.t * r1[i]!) as unknown as typeof r0;
-    setLive('mat-det', fmt(determinant(mixed)));
+    return fmt(determinant(mixed));
+  });
+  followT('eq-residual', () => {
     const lf = literalForms(state.q0, state.q1, state.t);
-    setLive(
-      'eq-residual',
-      lf.regime === 'opposite'
-        ? '— (both formulas are undefined at q₁ = −q₀)'
-        : lf.residual.toExponential(1).replace('-', '−'),
-    );
-    eq5Panels.update(state);
-    eq6Panels.update(state);
+    return lf.regime === 'opposite'
+      ? '— (both formulas are undefined at q₁ = −q₀)'
+      : lf.residual.toExponential(1).replace('-', '−');
+  });
+
+  /** The scene and the chart cursor: every frame while playing. */
+  const renderMotion = (): void => {
+    scene.setT(state.t, interps, state.follow);
+    views.run(chart.element, moveChart);
+  };
+  /** The numbers in the text and panels: each causes layout, so playback refreshes them at 5 Hz. */
+  const renderNumbers = (): void => {
+    for (const [node, update] of proseFollowingT) views.run(node, update);
+    views.run(readout, writeReadout);
+    views.run(eq5Host, updateEq5);
+    views.run(eq6Host, updateEq6);
     stage.describe(
       `Two ghost planes at q₀ and q₁ and a plane at t = ${state.t.toFixed(2)} following ${METHOD_LABELS[state.follow]}. Trails shown: ${state.show.map((x) => METHOD_LABELS[x]).join(', ') || 'none'}.`,
     );
@@ -758,7 +783,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   return {
     dispose() {
       for (const c of cleanups) c();
-      liveText.dispose();
+      views.dispose();
       eq5Panels.dispose();
       eq6Panels.dispose();
       matlab.dispose();

@@ -1,0 +1,106 @@
+/**
+ * Views that follow the controls (createLiveViews): on screen they update at once; off screen the
+ * latest update waits for the controls to rest or for the view to scroll into sight.
+ */
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { createLiveViews, SETTLE_MS } from '../../src/ui/rest';
+
+/** A stand-in for IntersectionObserver that the test drives by hand. */
+class FakeObserver {
+  static last: FakeObserver | null = null;
+  readonly observed = new Set<object>();
+  constructor(readonly callback: (entries: { target: object; isIntersecting: boolean }[]) => void) {
+    FakeObserver.last = this;
+  }
+  observe(node: object): void {
+    this.observed.add(node);
+  }
+  disconnect(): void {
+    this.observed.clear();
+  }
+  /** What the browser reports after a frame or a scroll. */
+  report(node: object, isIntersecting: boolean): void {
+    this.callback([{ target: node, isIntersecting }]);
+  }
+}
+
+const node = () => ({ textContent: '' }) as unknown as HTMLElement;
+
+describe('createLiveViews', () => {
+  beforeEach(() => {
+    vi.useFakeTimers();
+    vi.stubGlobal('IntersectionObserver', FakeObserver);
+  });
+  afterEach(() => {
+    vi.useRealTimers();
+    vi.unstubAllGlobals();
+  });
+
+  it('writes a view at once before the observer has answered, and while it is on screen', () => {
+    const views = createLiveViews();
+    const a = node();
+    views.set(a, 'one');
+    expect(a.textContent).toBe('one');
+    FakeObserver.last!.report(a, true);
+    views.set(a, 'two');
+    expect(a.textContent).toBe('two');
+    views.dispose();
+  });
+
+  it('runs an update of an off-screen view only when the controls rest, and only the latest', () => {
+    const views = createLiveViews();
+    const chart = node();
+    const runs: number[] = [];
+    views.run(chart, () => runs.push(0));
+    FakeObserver.last!.report(chart, false);
+    for (let i = 1; i <= 5; i++) {
+      views.run(chart, () => runs.push(i));
+      vi.advanceTimersByTime(100);
+    }
+    // Moving every 100 ms: still waiting.
+    expect(runs).toEqual([0]);
+    vi.advanceTimersByTime(SETTLE_MS + 100);
+    expect(runs).toEqual([0, 5]);
+    views.dispose();
+  });
+
+  it('catches an off-screen view up as soon as it scrolls into view', () => {
+    const views = createLiveViews();
+    const text = node();
+    views.set(text, 'first');
+    FakeObserver.last!.report(text, false);
+    views.set(text, 'second');
+    expect(text.textContent).toBe('first');
+    FakeObserver.last!.report(text, true);
+    expect(text.textContent).toBe('second');
+    // Nothing is left to run at rest.
+    views.set(text, 'third');
+    expect(text.textContent).toBe('third');
+    vi.advanceTimersByTime(SETTLE_MS * 3);
+    expect(text.textContent).toBe('third');
+    views.dispose();
+  });
+
+  it('drops what is waiting when disposed', () => {
+    const views = createLiveViews();
+    const text = node();
+    views.set(text, 'shown');
+    FakeObserver.last!.report(text, false);
+    views.set(text, 'never');
+    views.dispose();
+    vi.advanceTimersByTime(SETTLE_MS * 3);
+    expect(text.textContent).toBe('shown');
+  });
+
+  it('writes at once where there is no IntersectionObserver', () => {
+    vi.stubGlobal('IntersectionObserver', undefined);
+    const views = createLiveViews();
+    const text = node();
+    const ran: string[] = [];
+    views.set(text, 'now');
+    views.run(text, () => ran.push('now'));
+    expect(text.textContent).toBe('now');
+    expect(ran).toEqual(['now']);
+    views.dispose();
+  });
+});
