@@ -16,12 +16,13 @@ export interface LabelLayer {
 
 /**
  * Writes into `out` from `n` what a label's place on screen depends on: the id, world position,
- * anchor and layers of each label in a visible subtree. A hidden subtree writes nothing, so hiding
- * or showing a label changes the list too. Returns the new length.
+ * anchor, 2D rotation, draw order and layers of each label in a visible subtree, and whether its
+ * element is in the layer. A hidden subtree writes nothing, so hiding or showing a label changes
+ * the list too. Returns the new length.
  */
-function placement(object: THREE.Object3D, out: number[], n: number): number {
+function placement(object: THREE.Object3D, layer: HTMLElement, out: number[], n: number): number {
   if (!object.visible) return n;
-  const label = object as Partial<CSS2DObject> & { isCSS2DObject?: boolean };
+  const label = object as Partial<CSS2DObject> & { isCSS2DObject?: boolean; rotation2D?: number };
   if (label.isCSS2DObject) {
     const e = object.matrixWorld.elements;
     out[n++] = object.id;
@@ -30,10 +31,15 @@ function placement(object: THREE.Object3D, out: number[], n: number): number {
     out[n++] = e[14]!;
     out[n++] = label.center!.x;
     out[n++] = label.center!.y;
+    out[n++] = label.rotation2D ?? 0;
+    out[n++] = object.renderOrder;
     out[n++] = object.layers.mask;
+    // three.js takes a label's element out of the page when the label leaves its parent, also
+    // when it is moved to another one: only a render puts it back.
+    out[n++] = label.element?.parentNode === layer ? 1 : 0;
   }
   const children = object.children;
-  for (let i = 0; i < children.length; i++) n = placement(children[i]!, out, n);
+  for (let i = 0; i < children.length; i++) n = placement(children[i]!, layer, out, n);
   return n;
 }
 
@@ -41,7 +47,7 @@ export function createLabelLayer(): LabelLayer {
   const renderer = new CSS2DRenderer();
   let width = 0;
   let height = 0;
-  // What the labels were last placed for, and the list a check fills: no garbage per check.
+  // What the labels were last placed for, and the list a check fills, both reused.
   const placed: number[] = [];
   let placedLength = -1;
   const checked: number[] = [];
@@ -55,7 +61,7 @@ export function createLabelLayer(): LabelLayer {
     out[n++] = width;
     out[n++] = height;
     out[n++] = camera.layers.mask;
-    return placement(scene, out, n);
+    return placement(scene, renderer.domElement, out, n);
   };
 
   return {

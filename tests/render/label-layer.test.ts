@@ -7,12 +7,16 @@ import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { createLabelLayer } from '../../src/render/label-layer';
 
+/** What CSS2DObject checks before it takes a removed label's element out of the page. */
+class FakeElement {}
+
 /** Just enough of an element for CSS2DRenderer: it counts the writes of `style.transform`. */
 function fakeElement(): HTMLElement & { transforms: number } {
   const target: Record<string, unknown> = {};
-  const element = {
+  const element = Object.assign(Object.create(FakeElement.prototype) as object, {
+    ownerDocument: { defaultView: { Element: FakeElement } },
     transforms: 0,
-    parentNode: null as unknown,
+    parentNode: null as { children: unknown[] } | null,
     children: [] as unknown[],
     style: new Proxy(target, {
       set(t, key, value) {
@@ -26,8 +30,12 @@ function fakeElement(): HTMLElement & { transforms: number } {
       child.parentNode = element;
       element.children.push(child);
     },
-    remove() {},
-  };
+    remove() {
+      const parent = element.parentNode;
+      if (parent) parent.children.splice(parent.children.indexOf(element), 1);
+      element.parentNode = null;
+    },
+  });
   return element as unknown as HTMLElement & { transforms: number };
 }
 
@@ -103,5 +111,21 @@ describe('createLabelLayer', () => {
     label.center.set(0, 0);
     layer.render(scene, camera);
     expect(element.transforms).toBe(3);
+  });
+  it('puts back a label moved to another parent at the same place', () => {
+    const { scene, camera, label, group, element, layer } = setup();
+    layer.render(scene, camera);
+    const layerElement = element.parentNode;
+    expect(layerElement).toBe(layer.domElement);
+    // Another group at the same place: the label's world position does not change, but three.js
+    // takes its element out of the page when it leaves the first group.
+    const twin = new THREE.Group();
+    scene.add(twin);
+    twin.add(label);
+    scene.updateMatrixWorld();
+    expect(element.parentNode).toBeNull();
+    layer.render(scene, camera);
+    expect(element.parentNode).toBe(layerElement);
+    expect(group.children).toHaveLength(0);
   });
 });
