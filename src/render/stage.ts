@@ -115,6 +115,10 @@ interface PainterEvents {
   restored(): void;
   /** The worker cannot draw this stage (`reason` says why): draw on the page instead. */
   failed(reason: string): void;
+  /** Nothing the worker draws changed, so no frame went out: only the labels may have moved. */
+  unchanged(): void;
+  /** Changes waited while a frame was in flight: take the next frame in an animation frame. */
+  again(): void;
 }
 
 function createLocalPainter(
@@ -253,7 +257,10 @@ function createWorkerPainter(
       return;
     }
     // Nothing moved: the worker's canvas already shows this (a frame asked for during load, say).
-    if (last && frame.ops.length === 0 && sameFrame(frame, last, size, lastSize)) return;
+    if (last && frame.ops.length === 0 && sameFrame(frame, last, size, lastSize)) {
+      events.unchanged();
+      return;
+    }
     last = frame;
     lastSize = size;
     inFlight = true;
@@ -275,7 +282,7 @@ function createWorkerPainter(
         if (message.drawn) events.drawn(message.width, message.height);
         if (pending) {
           pending = false;
-          paint();
+          events.again();
         }
         break;
       case 'restored':
@@ -376,6 +383,9 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
     },
     restored: () => requestRender(),
     failed: (reason) => drawHere(reason),
+    // A label's anchor or layers can change with nothing in the canvas changing.
+    unchanged: () => labels?.render(scene, camera),
+    again: () => requestRender(),
   };
   const webgl = probeWebGL();
   // A software renderer shades every sample on the CPU: 4× MSAA there costs more than a whole
