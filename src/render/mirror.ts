@@ -108,12 +108,19 @@ export interface MirrorFrame {
 // ------------------------------------------------------------------------------------------------
 // Values
 
+/** The three.js types whose components cross threads, with what is read of them. */
+type Components = Partial<
+  Record<'isColor' | 'isVector2' | 'isVector3' | 'isVector4' | 'isMatrix3' | 'isMatrix4', boolean>
+> &
+  Partial<Record<'r' | 'g' | 'b' | 'x' | 'y' | 'z' | 'w', number>> & {
+    elements?: Numbers;
+    toArray(): Numbers;
+  };
+
 const encode = (value: unknown): Value | undefined => {
   if (typeof value === 'number' || typeof value === 'boolean' || value === null) return value;
   if (typeof value !== 'object') return undefined;
-  const v = value as Partial<
-    Record<'isColor' | 'isVector2' | 'isVector3' | 'isVector4' | 'isMatrix3' | 'isMatrix4', boolean>
-  > & { toArray(): Numbers };
+  const v = value as Components;
   if (v.isColor || v.isVector2 || v.isVector3 || v.isVector4 || v.isMatrix3 || v.isMatrix4)
     // Raw components: Color.getHex() would round to 8 bits and convert colour space.
     return { components: v.toArray() };
@@ -135,12 +142,6 @@ function applyValues(target: object, values: Values): void {
     assign(target as Record<string, unknown>, key, value);
 }
 
-/** What `encode` reads from a colour, vector or matrix, read here in place. */
-type Components = Partial<
-  Record<'isColor' | 'isVector2' | 'isVector3' | 'isVector4' | 'isMatrix3' | 'isMatrix4', boolean>
-> &
-  Partial<Record<'r' | 'g' | 'b' | 'x' | 'y' | 'z' | 'w', number>> & { elements?: Numbers };
-
 /** Whether a colour, vector or matrix still has the components `c` that `encode` took from it. */
 function componentsEqual(value: unknown, c: Numbers): boolean {
   if (value === null || typeof value !== 'object') return false;
@@ -158,8 +159,8 @@ function componentsEqual(value: unknown, c: Numbers): boolean {
 
 /**
  * Whether `value` still equals what was sent as `sent`. It runs for every property of every
- * material on every frame, so it allocates nothing: garbage there made the page collect it about
- * once every ten inputs, a millisecond and a half each time.
+ * material on every frame, so it reads in place: copying each colour out made enough garbage for
+ * the page to collect it about once every ten inputs, a millisecond and a half each time.
  */
 function unchanged(value: unknown, sent: Value | undefined): boolean {
   if (sent === undefined) return false;
@@ -168,7 +169,7 @@ function unchanged(value: unknown, sent: Value | undefined): boolean {
   return componentsEqual(value, sent.components);
 }
 
-/** Whether every value in `sent` still holds on `target` (the per-frame check: no allocation). */
+/** Whether every value in `sent` still holds on `target` (the per-frame check). */
 function valuesUnchanged(target: object, sent: Values): boolean {
   const record = target as Record<string, unknown>;
   for (const key in sent) if (!unchanged(record[key], sent[key])) return false;
@@ -296,7 +297,7 @@ interface SentAttribute {
 }
 
 // Each record keeps the number of the last frame that saw it: what a frame did not see has left
-// the scene. (A set of what each frame saw would be garbage on every frame.)
+// the scene. (Sets of what each frame saw were garbage on every frame.)
 interface SentGeometry {
   readonly geometry: THREE.BufferGeometry;
   /** Each attribute as it was sent, in `geometry.attributes` order, with its version then. */
@@ -358,7 +359,7 @@ function hookOf(object: THREE.Object3D): RenderHookName | null {
   return null;
 }
 
-/** Whether `object` is as `sent` describes it (the per-frame check: no allocation). */
+/** Whether `object` is as `sent` describes it (the per-frame check, read in place). */
 function stateUnchanged(object: THREE.Object3D, parent: Id, sent: ObjectState): boolean {
   const drawable = object as Partial<THREE.Mesh> & THREE.Object3D;
   const material = drawable.material;

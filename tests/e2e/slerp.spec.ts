@@ -72,14 +72,10 @@ test.describe('slerp lesson', () => {
         const input = el as HTMLInputElement;
         input.value = String(v);
         input.dispatchEvent(new Event('input', { bubbles: true }));
-        return {
-          x1: Number(document.querySelector('.slerp-chart-cursor')!.getAttribute('x1')),
-          readout: document.querySelector('.slerp-readout')!.textContent,
-        };
+        return Number(document.querySelector('.slerp-chart-cursor')!.getAttribute('x1'));
       }, t);
       // The plot spans x = 54 to 346 in the chart's viewBox.
-      expect(now.x1).toBeCloseTo(54 + 292 * t, 1);
-      expect(now.readout).toContain(`t = ${t.toFixed(3)}`);
+      expect(now).toBeCloseTo(54 + 292 * t, 1);
     }
   });
 

@@ -198,7 +198,9 @@ describe('the render-worker mirror', () => {
         size: { value: 1.5 },
         offset: { value: new THREE.Vector2(0.25, -0.25) },
         clip: { value: new THREE.Vector4(0, 0, 1, 1) },
+        light: { value: new THREE.Vector3(0, 0, 1) },
         basis: { value: new THREE.Matrix3() },
+        pose: { value: new THREE.Matrix4() },
       },
       vertexShader: 'void main() { gl_Position = vec4(0.0); }',
       fragmentShader: 'void main() { gl_FragColor = vec4(1.0); }',
@@ -219,6 +221,12 @@ describe('the render-worker mirror', () => {
         'matrix',
         () => shared.uniforms.basis!.value.elements.splice(4, 1, 2),
         (u) => u.basis!.value.elements[4],
+      ],
+      ['vector3', () => shared.uniforms.light!.value.setZ(-1), (u) => u.light!.value.z],
+      [
+        'matrix4',
+        () => shared.uniforms.pose!.value.makeTranslation(0, 0, 2),
+        (u) => u.pose!.value.elements[14],
       ],
     ];
     for (const [kind, change, read] of changes) {
