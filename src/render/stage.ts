@@ -117,8 +117,6 @@ interface PainterEvents {
   failed(reason: string): void;
   /** Nothing the worker draws changed, so no frame went out: only the labels may have moved. */
   unchanged(): void;
-  /** Changes waited while a frame was in flight: take the next frame in an animation frame. */
-  again(): void;
 }
 
 function createLocalPainter(
@@ -280,9 +278,11 @@ function createWorkerPainter(
       case 'drawn':
         inFlight = false;
         if (message.drawn) events.drawn(message.width, message.height);
+        // Taken at once, not in the next animation frame: waiting for one cost the worker a
+        // quarter of its frames during playback (46-52 drawn per second instead of 55-58).
         if (pending) {
           pending = false;
-          events.again();
+          paint();
         }
         break;
       case 'restored':
@@ -385,7 +385,6 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
     failed: (reason) => drawHere(reason),
     // A label's anchor or layers can change with nothing in the canvas changing.
     unchanged: () => labels?.render(scene, camera),
-    again: () => requestRender(),
   };
   const webgl = probeWebGL();
   // A software renderer shades every sample on the CPU: 4× MSAA there costs more than a whole
