@@ -75,8 +75,11 @@ export interface PanelOptions {
 export interface EquationPanel {
   readonly element: HTMLElement;
   readonly id: string;
-  /** Shows a new view of the same equation (the lesson's state changed). */
-  update(view: EquationView): void;
+  /**
+   * Shows a new view of the same equation (the lesson's state changed). Off screen, it waits for
+   * the controls to rest, unless `now`: the caller has already waited (see createLiveViews).
+   */
+  update(view: EquationView, now?: boolean): void;
   setMode(mode: PanelMode): void;
   /** Shows the paper's printed form (no-op without an erratum). */
   setPrinted(printed: boolean): void;
@@ -578,16 +581,18 @@ export function createEquationPanel(
     paintDetails();
   };
 
-  const paint = (): void => {
+  const paint = (now = false): void => {
     // Attribute writes are not free even when the value is the same: write only changes.
     if (root.classList.contains('is-printed') !== printed)
       root.classList.toggle('is-printed', printed);
     if (root.dataset.mode !== mode) root.dataset.mode = mode;
     if (printedBadge.hidden === printed) printedBadge.hidden = !printed;
-    if (visible) {
+    if (visible || now) {
       cancelIdle?.();
       cancelIdle = null;
       renderMath();
+      // Off screen, a caller that waited for rest is off the input path: write the MathML too.
+      if (!visible) math.flush();
       return;
     }
     lastChange = performance.now();
@@ -728,13 +733,13 @@ export function createEquationPanel(
     get id() {
       return view.id;
     },
-    update(next) {
+    update(next, now) {
       view = next;
       if (!view.erratum) printed = false;
       if (label.textContent !== view.label) label.textContent = view.label;
       if (title.textContent !== view.title) title.textContent = view.title;
       if (root.dataset.eq !== view.id) root.dataset.eq = view.id;
-      paint();
+      paint(now);
     },
     setMode(next) {
       if (next === mode) return;
@@ -807,8 +812,11 @@ export const panelLinkSchema = {
 };
 
 export interface EquationPanels<S> {
-  /** Rebuilds every view from the new state and updates the panels (cheap when nothing changed). */
-  update(state: S): void;
+  /**
+   * Rebuilds every view from the new state and updates the panels (cheap when nothing changed).
+   * `now`: as for {@link EquationPanel.update}.
+   */
+  update(state: S, now?: boolean): void;
   /** The panel showing equation `id`, if any. */
   panel(id: string): EquationPanel | undefined;
   readonly panels: readonly EquationPanel[];
@@ -836,13 +844,13 @@ export function mountEquationPanels<S>(
   const byId = new Map<string, EquationPanel>();
   let order: EquationPanel[] = [];
 
-  const sync = (views: readonly EquationView[], first: boolean): void => {
+  const sync = (views: readonly EquationView[], first: boolean, now = false): void => {
     const next: EquationPanel[] = [];
     const seen = new Set<string>();
     for (const view of views) {
       seen.add(view.id);
       let panel = byId.get(view.id);
-      if (panel) panel.update(view);
+      if (panel) panel.update(view, now);
       else {
         panel = createEquationPanel(container, view, {
           ...options,
@@ -883,8 +891,8 @@ export function mountEquationPanels<S>(
   }
 
   return {
-    update(next) {
-      sync(build(next), false);
+    update(next, now) {
+      sync(build(next), false, now);
     },
     panel: (id) => byId.get(id),
     get panels() {

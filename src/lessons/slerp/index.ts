@@ -657,8 +657,9 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     const n = lerpNorm();
     readout.textContent = `t = ${state.t.toFixed(3)} · lerp |q| = ${fmt(n)}, so q v q* is ${fmt(n * n)} × as long · the model follows ${METHOD_LABELS[state.follow]}`;
   };
-  const updateEq5 = (): void => eq5Panels.update(state);
-  const updateEq6 = (): void => eq6Panels.update(state);
+  // Run through createLiveViews, which waits for rest or sight: the panels need not wait again.
+  const updateEq5 = (): void => eq5Panels.update(state, true);
+  const updateEq6 = (): void => eq6Panels.update(state, true);
   followT('lerp-now', () => {
     const n = lerpNorm();
     return `|q| = ${fmt(n)} and |q v q*|/|v| = ${fmt(n * n)} at t = ${state.t.toFixed(3)}`;
