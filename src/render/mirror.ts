@@ -327,6 +327,18 @@ const sentAttribute = (name: string, attribute: THREE.BufferAttribute): SentAttr
   length: attribute.array.length,
 });
 
+/** Sends an attribute's array again if it was rewritten (the index is the attribute named ''). */
+function rewritten(ops: MirrorOp[], geometry: Id, was: SentAttribute | null): void {
+  if (!was || was.version === was.attribute.version) return;
+  was.version = was.attribute.version;
+  ops.push({
+    op: 'attribute',
+    geometry,
+    name: was.name,
+    array: (was.attribute.array as TypedArray).slice(),
+  });
+}
+
 /** Whether `geometry` has other attributes or index than were sent, or arrays of other lengths. */
 function structureChanged(geometry: THREE.BufferGeometry, sent: SentGeometry): boolean {
   const index = geometry.index;
@@ -461,25 +473,8 @@ export function createMirrorWriter(scene: THREE.Scene, camera: THREE.Camera): Mi
       return;
     }
     sent.seen = stamp;
-    for (const was of sent.attributes) {
-      if (was.version === was.attribute.version) continue;
-      was.version = was.attribute.version;
-      ops.push({
-        op: 'attribute',
-        geometry: geometry.uuid,
-        name: was.name,
-        array: (was.attribute.array as TypedArray).slice(),
-      });
-    }
-    if (sent.index && sent.index.version !== sent.index.attribute.version) {
-      sent.index.version = sent.index.attribute.version;
-      ops.push({
-        op: 'attribute',
-        geometry: geometry.uuid,
-        name: '',
-        array: (sent.index.attribute.array as TypedArray).slice(),
-      });
-    }
+    for (const was of sent.attributes) rewritten(ops, geometry.uuid, was);
+    rewritten(ops, geometry.uuid, sent.index);
     const { start, count } = geometry.drawRange;
     if (sent.range[0] !== start || sent.range[1] !== count) {
       sent.range = [start, count];

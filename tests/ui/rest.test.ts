@@ -26,6 +26,15 @@ class FakeObserver {
 
 const node = () => ({ textContent: '' }) as unknown as HTMLElement;
 
+/** Live views with one text node that showed `first` and has since scrolled off screen. */
+function offScreen(first: string) {
+  const views = createLiveViews();
+  const text = node();
+  views.set(text, first);
+  FakeObserver.last!.report(text, false);
+  return { views, text };
+}
+
 describe('createLiveViews', () => {
   beforeEach(() => {
     vi.useFakeTimers();
@@ -65,10 +74,7 @@ describe('createLiveViews', () => {
   });
 
   it('catches an off-screen view up as soon as it scrolls into view', () => {
-    const views = createLiveViews();
-    const text = node();
-    views.set(text, 'first');
-    FakeObserver.last!.report(text, false);
+    const { views, text } = offScreen('first');
     views.set(text, 'second');
     expect(text.textContent).toBe('first');
     FakeObserver.last!.report(text, true);
@@ -82,10 +88,7 @@ describe('createLiveViews', () => {
   });
 
   it('drops what is waiting when disposed', () => {
-    const views = createLiveViews();
-    const text = node();
-    views.set(text, 'shown');
-    FakeObserver.last!.report(text, false);
+    const { views, text } = offScreen('shown');
     views.set(text, 'never');
     views.dispose();
     vi.advanceTimersByTime(SETTLE_MS * 3);
