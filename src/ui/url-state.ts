@@ -343,46 +343,69 @@ export function createUrlState(
   onInvalid: (params: InvalidParam[]) => void,
 ): BrowserUrlState {
   const knownKeys = new Set<string>();
+  const schemas = new WeakSet<Schema>();
+  // The latest values of each schema, turned into params only when they are needed: a drag calls
+  // write on every step, and formatting every value each time was a tenth of a millisecond a step.
+  const queued = new Map<Schema, Values<Schema>>();
   let pending: URLSearchParams | null = null;
   let timer: ReturnType<typeof setTimeout> | null = null;
+  let last = 0;
   let disposed = false;
 
   const current = (): URLSearchParams => {
     const parsed = parseHash(location.hash);
     return parsed.route === route ? parsed.params : new URLSearchParams();
   };
+  const know = (schema: Schema): void => {
+    if (schemas.has(schema)) return;
+    schemas.add(schema);
+    for (const key of Object.keys(schema)) knownKeys.add(key);
+  };
+  /** The params as written so far, the queued values included. */
+  const params = (): URLSearchParams | null => {
+    if (queued.size === 0) return pending;
+    const next = pending ?? current();
+    queued.forEach((values, schema) => writeParams(schema, values, next));
+    queued.clear();
+    pending = next;
+    return next;
+  };
 
   function flush(): void {
     if (timer !== null) clearTimeout(timer);
     timer = null;
-    if (!pending || disposed) return;
-    const params = pending;
+    const next = params();
+    if (!next || disposed) return;
     pending = null;
     if (parseHash(location.hash).route !== route) return;
-    const hash = buildHash(route, params);
+    const hash = buildHash(route, next);
     if (hash !== location.hash) {
       history.replaceState(history.state, '', `${location.pathname}${location.search}${hash}`);
     }
   }
+  // One timer for a whole drag, not one set and cleared on every step: it waits out the rest.
+  const settle = (): void => {
+    const wait = last + URL_REST_MS - performance.now();
+    if (wait > 1) timer = setTimeout(settle, wait);
+    else flush();
+  };
   // A reload or a closed tab right after a drag keeps the last values.
   addEventListener('pagehide', flush);
 
   return {
     knownKeys,
     read(schema) {
-      for (const key of Object.keys(schema)) knownKeys.add(key);
-      const { values, invalid } = readParams(schema, pending ?? current());
+      know(schema);
+      const { values, invalid } = readParams(schema, params() ?? current());
       if (invalid.length > 0) onInvalid(invalid);
       return values;
     },
     write(schema, values) {
       if (disposed) return;
-      for (const key of Object.keys(schema)) knownKeys.add(key);
-      const params = pending ?? current();
-      writeParams(schema, values, params);
-      pending = params;
-      if (timer !== null) clearTimeout(timer);
-      timer = setTimeout(flush, URL_REST_MS);
+      know(schema);
+      queued.set(schema, values);
+      last = performance.now();
+      if (timer === null) timer = setTimeout(settle, URL_REST_MS);
     },
     href() {
       flush();
@@ -393,6 +416,7 @@ export function createUrlState(
       if (timer !== null) clearTimeout(timer);
       timer = null;
       pending = null;
+      queued.clear();
       disposed = true;
       removeEventListener('pagehide', flush);
     },

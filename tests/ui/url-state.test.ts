@@ -1,7 +1,8 @@
-import { describe, expect, it } from 'vitest';
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import {
   boolParam,
   buildHash,
+  createUrlState,
   describeInvalid,
   enumParam,
   formatNumber,
@@ -11,6 +12,7 @@ import {
   parseHash,
   quatParam,
   readParams,
+  URL_REST_MS,
   vec3Param,
   writeParams,
 } from '../../src/ui/url-state';
@@ -171,5 +173,75 @@ describe('hash helpers', () => {
     expect(describeInvalid({ key: 'zoom', raw: '3', expects: undefined })).toBe(
       'Ignored zoom=3: this lesson has no setting called “zoom”',
     );
+  });
+});
+
+describe('createUrlState', () => {
+  const schema = { t: numberParam({ default: 0.5, min: 0, max: 1, digits: 2 }) };
+  let writes: string[];
+  let listeners: Map<string, () => void>;
+  const location = { hash: '', pathname: '/course/', search: '', href: '' };
+
+  beforeEach(() => {
+    vi.useFakeTimers();
+    writes = [];
+    listeners = new Map();
+    location.hash = '#/slerp';
+    vi.stubGlobal('location', location);
+    vi.stubGlobal('history', {
+      state: null,
+      replaceState: (_: unknown, __: string, url: string) => {
+        writes.push(url);
+        location.hash = url.slice(url.indexOf('#'));
+        location.href = `http://host${url}`;
+      },
+    });
+    vi.stubGlobal('addEventListener', (type: string, f: () => void) => listeners.set(type, f));
+    vi.stubGlobal('removeEventListener', (type: string) => listeners.delete(type));
+  });
+  afterEach(() => {
+    vi.useRealTimers();
+    vi.unstubAllGlobals();
+  });
+
+  it('writes a drag to the URL once, with its last value, when the controls rest', () => {
+    const url = createUrlState('slerp', () => undefined);
+    for (let i = 1; i <= 20; i++) {
+      url.write(schema, { t: i / 100 });
+      vi.advanceTimersByTime(50);
+    }
+    expect(writes).toEqual([]);
+    vi.advanceTimersByTime(URL_REST_MS);
+    expect(writes).toEqual(['/course/#/slerp?t=0.2']);
+  });
+
+  it('reads back a value it has not written yet, and writes it when a link is asked for', () => {
+    const url = createUrlState('slerp', () => undefined);
+    url.write(schema, { t: 0.25 });
+    expect(url.read(schema)).toEqual({ t: 0.25 });
+    expect(url.href()).toBe('http://host/course/#/slerp?t=0.25');
+    expect(writes).toHaveLength(1);
+  });
+
+  it('keeps the last values when the page is hidden mid-drag, and leaves another route alone', () => {
+    const url = createUrlState('slerp', () => undefined);
+    url.write(schema, { t: 0.75 });
+    listeners.get('pagehide')!();
+    expect(writes).toEqual(['/course/#/slerp?t=0.75']);
+    url.write(schema, { t: 0.1 });
+    location.hash = '#/gimbal';
+    vi.advanceTimersByTime(URL_REST_MS * 2);
+    expect(writes).toHaveLength(1);
+  });
+
+  it('writes nothing once disposed', () => {
+    const url = createUrlState('slerp', () => undefined);
+    url.write(schema, { t: 0.3 });
+    url.dispose();
+    vi.advanceTimersByTime(URL_REST_MS * 2);
+    url.write(schema, { t: 0.4 });
+    vi.advanceTimersByTime(URL_REST_MS * 2);
+    expect(writes).toEqual([]);
+    expect(listeners.has('pagehide')).toBe(false);
   });
 });
