@@ -2,6 +2,7 @@
  * Native, keyboard-accessible controls with visible labels (UI.md "Controls"): a slider that shows
  * its value and unit, a toggle button with aria-pressed, a plain button and a select.
  */
+import { setText } from './text';
 
 let uid = 0;
 /** A document-unique id for label/description wiring. */
@@ -68,11 +69,11 @@ export function createSlider(options: SliderOptions): Slider {
   const unit = options.unit ?? '';
 
   // Lessons set the slider back to the value it just reported: a rewrite of the same text would
-  // still replace its text node and lay the row out again, on every step of a drag.
+  // still lay the row out again, on every step of a drag.
   const show = (value: number): void => {
     const text = minus(format(value)) + unit;
     if (output.textContent === text) return;
-    output.textContent = text;
+    setText(output, text);
     input.setAttribute('aria-valuetext', text);
   };
   const set = (value: number): void => {

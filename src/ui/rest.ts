@@ -2,6 +2,7 @@
  * Work that can wait for the controls to rest: what is off screen, what only screen readers read,
  * and layout that a drag would otherwise pay for on every step.
  */
+import { setText } from './text';
 
 /** How long the controls must rest before deferred work runs, in ms. */
 export const SETTLE_MS = 400;
@@ -84,7 +85,7 @@ export function createLiveViews(): LiveViews {
 
   const apply = (node: HTMLElement, update: Update): void => {
     if (typeof update !== 'string') update();
-    else if (node.textContent !== update) node.textContent = update;
+    else setText(node, update);
   };
   const flush = (): void => {
     cancel?.();

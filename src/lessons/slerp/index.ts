@@ -27,6 +27,7 @@ import { mountEquationPanels } from '../../ui/equation-panel';
 import { renderTex } from '../../ui/katex';
 import { createQuatField, type QuatField } from '../../ui/quat-field';
 import { createLiveViews } from '../../ui/rest';
+import { setText } from '../../ui/text';
 import type { LessonContext, MountedLesson } from '../types';
 import { createChart } from './chart';
 import { eq5Panel, eq6Panel } from './equations';
@@ -594,8 +595,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     proseFollowingT.push([
       node,
       () => {
-        const next = text();
-        if (node.textContent !== next) node.textContent = next;
+        setText(node, text());
       },
     ]);
   };
@@ -655,7 +655,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const moveChart = (): void => chart.setT(state.t);
   const writeReadout = (): void => {
     const n = lerpNorm();
-    readout.textContent = `t = ${state.t.toFixed(3)} · lerp |q| = ${fmt(n)}, so q v q* is ${fmt(n * n)} × as long · the model follows ${METHOD_LABELS[state.follow]}`;
+    setText(readout, `t = ${state.t.toFixed(3)} · lerp |q| = ${fmt(n)}, so q v q* is ${fmt(n * n)} × as long · the model follows ${METHOD_LABELS[state.follow]}`);
   };
   // Run through createLiveViews, which waits for rest or sight: the panels need not wait again.
   const updateEq5 = (): void => eq5Panels.update(state, true);
