@@ -100,6 +100,13 @@ export type MirrorOp =
 export interface MirrorFrame {
   readonly scene: Id;
   readonly ops: readonly MirrorOp[];
+  /**
+   * Objects whose local matrix is all that changed, and their new matrices, 16 numbers each in
+   * the same order. A slider step mostly moves things: one typed array clones as a copy of bytes,
+   * where an `update` op per object cloned a whole state object.
+   */
+  readonly moved: readonly Id[];
+  readonly matrices: Float64Array;
   /** The camera's world matrix and projection matrix, column-major. */
   readonly camera: { readonly world: Numbers; readonly projection: Numbers };
   readonly background: Numbers | null;
@@ -371,8 +378,8 @@ function hookOf(object: THREE.Object3D): RenderHookName | null {
   return null;
 }
 
-/** Whether `object` is as `sent` describes it (the per-frame check, read in place). */
-function stateUnchanged(object: THREE.Object3D, parent: Id, sent: ObjectState): boolean {
+/** Whether `object` is as `sent` describes it, apart from its matrix (read in place). */
+function sameButMatrix(object: THREE.Object3D, parent: Id, sent: ObjectState): boolean {
   const drawable = object as Partial<THREE.Mesh> & THREE.Object3D;
   const material = drawable.material;
   if (
@@ -390,9 +397,12 @@ function stateUnchanged(object: THREE.Object3D, parent: Id, sent: ObjectState): 
   } else if (sent.material !== (material?.uuid ?? null)) {
     return false;
   }
+  return !sent.light || valuesUnchanged(object, sent.light);
+}
+
+function sameMatrix(object: THREE.Object3D, sent: ObjectState): boolean {
   const m = object.matrix.elements;
   for (let i = 0; i < 16; i++) if (sent.matrix[i] !== m[i]) return false;
-  if (sent.light && !valuesUnchanged(object, sent.light)) return false;
   return true;
 }
 
@@ -454,6 +464,9 @@ export function createMirrorWriter(scene: THREE.Scene, camera: THREE.Camera): Mi
   const materials = new Map<Id, SentMaterial>();
   let stamp = 0;
   let ops: MirrorOp[] = [];
+  let moved: Id[] = [];
+  // This frame's moved matrices, in a list reused from frame to frame.
+  const matrices: number[] = [];
 
   const syncGeometry = (geometry: THREE.BufferGeometry): void => {
     const sent = geometries.get(geometry.uuid);
@@ -517,7 +530,14 @@ export function createMirrorWriter(scene: THREE.Scene, camera: THREE.Camera): Mi
     if (geometry) syncGeometry(geometry);
     if (Array.isArray(material)) for (const m of material) syncMaterial(m);
     else if (material) syncMaterial(material);
-    if (isNew || !stateUnchanged(object, parent, sent.state)) {
+    if (!isNew && sameButMatrix(object, parent, sent.state)) {
+      if (!sameMatrix(object, sent.state)) {
+        const m = object.matrix.elements;
+        const kept = sent.state.matrix;
+        for (let i = 0; i < 16; i++) matrices.push((kept[i] = m[i]!));
+        moved.push(object.uuid);
+      }
+    } else {
       const state: ObjectState = {
         parent,
         matrix: object.matrix.elements.slice(),
@@ -547,6 +567,8 @@ export function createMirrorWriter(scene: THREE.Scene, camera: THREE.Camera): Mi
       camera.updateMatrixWorld();
       stamp += 1;
       ops = [];
+      moved = [];
+      matrices.length = 0;
       const children = scene.children;
       for (let i = 0; i < children.length; i++) visit(children[i]!, scene.uuid);
 
@@ -571,6 +593,8 @@ export function createMirrorWriter(scene: THREE.Scene, camera: THREE.Camera): Mi
       return {
         scene: scene.uuid,
         ops,
+        moved,
+        matrices: new Float64Array(matrices),
         camera: {
           world: camera.matrixWorld.elements.slice(),
           projection: camera.projectionMatrix.elements.slice(),
@@ -745,6 +769,12 @@ export function createMirrorReader(): MirrorReader {
             materials.delete(op.id);
             break;
         }
+      }
+      for (let i = 0; i < frame.moved.length; i++) {
+        const object = objects.get(frame.moved[i]!);
+        if (!object) continue;
+        object.matrix.fromArray(frame.matrices, i * 16);
+        object.matrixWorldNeedsUpdate = true;
       }
       camera.matrixWorld.fromArray(frame.camera.world);
       camera.matrixWorldInverse.copy(camera.matrixWorld).invert();

@@ -255,7 +255,12 @@ function createWorkerPainter(
       return;
     }
     // Nothing moved: the worker's canvas already shows this (a frame asked for during load, say).
-    if (last && frame.ops.length === 0 && sameFrame(frame, last, size, lastSize)) {
+    if (
+      last &&
+      frame.ops.length === 0 &&
+      frame.moved.length === 0 &&
+      sameFrame(frame, last, size, lastSize)
+    ) {
       events.unchanged();
       return;
     }

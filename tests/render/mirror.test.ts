@@ -144,16 +144,38 @@ describe('the render-worker mirror', () => {
   it('sends nothing but the camera when nothing changed', () => {
     const { send } = setup();
     send();
-    expect(send().ops).toEqual([]);
+    const frame = send();
+    expect(frame.ops).toEqual([]);
+    expect(frame.moved).toEqual([]);
   });
 
-  it('sends one update for a moved object, and the copy follows it', () => {
-    const { scene, model, reader, send } = setup();
+  it('sends a moved object as its matrix alone, and the copy follows it', () => {
+    const { scene, model, arrow, reader, send } = setup();
     send();
     model.quaternion.setFromAxisAngle(new THREE.Vector3(0, 0, 1), 0.7);
     model.scale.setScalar(0.8);
+    arrow.object.position.set(0.2, -0.1, 0.4);
+    const frame = send();
+    expect(frame.ops).toEqual([]);
+    expect([...frame.moved].sort()).toEqual([model.uuid, arrow.object.uuid].sort());
+    expect(frame.matrices).toHaveLength(32);
+    scene.updateMatrixWorld();
+    expectSameDrawing(scene, reader.scene);
+    // Moved back, it is sent again: what was sent is kept up to date in place.
+    model.quaternion.identity();
+    model.scale.setScalar(1);
+    expect(send().moved).toEqual([model.uuid]);
+    expectSameDrawing(scene, reader.scene);
+  });
+
+  it('sends the whole state of an object that moved and changed something else', () => {
+    const { scene, model, reader, send } = setup();
+    send();
+    model.position.set(0, 1, 0);
+    model.renderOrder = 3;
     const frame = send();
     expect(frame.ops).toEqual([expect.objectContaining({ op: 'update', id: model.uuid })]);
+    expect(frame.moved).toEqual([]);
     scene.updateMatrixWorld();
     expectSameDrawing(scene, reader.scene);
   });
