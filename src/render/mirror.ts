@@ -324,6 +324,8 @@ interface SentMaterial {
 interface SentObject {
   readonly object: THREE.Object3D;
   state: ObjectState;
+  /** The local matrix last sent, in `state` or in a frame's `moved`: the writer's own copy. */
+  readonly matrix: Float64Array;
   seen: number;
 }
 
@@ -400,9 +402,9 @@ function sameButMatrix(object: THREE.Object3D, parent: Id, sent: ObjectState): b
   return !sent.light || valuesUnchanged(object, sent.light);
 }
 
-function sameMatrix(object: THREE.Object3D, sent: ObjectState): boolean {
+function sameMatrix(object: THREE.Object3D, sent: Float64Array): boolean {
   const m = object.matrix.elements;
-  for (let i = 0; i < 16; i++) if (sent.matrix[i] !== m[i]) return false;
+  for (let i = 0; i < 16; i++) if (sent[i] !== m[i]) return false;
   return true;
 }
 
@@ -531,10 +533,10 @@ export function createMirrorWriter(scene: THREE.Scene, camera: THREE.Camera): Mi
     if (Array.isArray(material)) for (const m of material) syncMaterial(m);
     else if (material) syncMaterial(material);
     if (!isNew && sameButMatrix(object, parent, sent.state)) {
-      if (!sameMatrix(object, sent.state)) {
+      if (!sameMatrix(object, sent.matrix)) {
         const m = object.matrix.elements;
-        const kept = sent.state.matrix;
-        for (let i = 0; i < 16; i++) matrices.push((kept[i] = m[i]!));
+        sent.matrix.set(m);
+        for (let i = 0; i < 16; i++) matrices.push(m[i]!);
         moved.push(object.uuid);
       }
     } else {
@@ -550,10 +552,16 @@ export function createMirrorWriter(scene: THREE.Scene, camera: THREE.Camera): Mi
       };
       if (isNew) {
         ops.push({ op: 'add', id: object.uuid, kind: kind!, name: object.name, hook, state });
-        objects.set(object.uuid, { object, state, seen: stamp });
+        objects.set(object.uuid, {
+          object,
+          state,
+          matrix: Float64Array.from(state.matrix),
+          seen: stamp,
+        });
       } else {
         ops.push({ op: 'update', id: object.uuid, state });
         sent.state = state;
+        sent.matrix.set(state.matrix);
       }
     }
     if (sent && !isNew) sent.seen = stamp;

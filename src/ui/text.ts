@@ -1,5 +1,5 @@
 /**
- * Sets the text of `node`, which holds nothing but text. If it holds one text node, only that
+ * Sets the text of `node`, in place of whatever it holds. If it holds one text node, only that
  * node's characters change. `textContent =` would replace the node, and Chromium then rebuilds
  * that part of the layout tree. On a long lesson page that cost a slider step about half a
  * millisecond.

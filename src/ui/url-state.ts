@@ -403,7 +403,10 @@ export function createUrlState(
     write(schema, values) {
       if (disposed) return;
       know(schema);
-      queued.set(schema, values);
+      // Copied: the values are formatted later. Queued again, it is the latest write that wins
+      // where two schemas share a key.
+      queued.delete(schema);
+      queued.set(schema, { ...values });
       last = performance.now();
       if (timer === null) timer = setTimeout(settle, URL_REST_MS);
     },

@@ -168,6 +168,35 @@ describe('the render-worker mirror', () => {
     expectSameDrawing(scene, reader.scene);
   });
 
+  it('sends an object added and moved in one frame as its add, and its next move as a matrix', () => {
+    const { scene, root, reader, send } = setup();
+    send();
+    const added = new THREE.Group();
+    root.add(added);
+    added.position.set(0.3, 0, 0);
+    const first = send();
+    expect(kinds(first.ops)).toEqual(['add']);
+    expect(first.moved).toEqual([]);
+    added.position.set(0.6, 0, 0);
+    expect(send().moved).toEqual([added.uuid]);
+    scene.updateMatrixWorld();
+    expectSameDrawing(scene, reader.scene);
+  });
+
+  it('sends the whole state of an object moved to another parent and turned in one frame', () => {
+    const { scene, root, model, arrow, reader, send } = setup();
+    send();
+    arrow.object.add(model);
+    model.rotation.set(0, 0.4, 0);
+    const frame = send();
+    expect(frame.ops).toEqual([expect.objectContaining({ op: 'update', id: model.uuid })]);
+    expect(frame.moved).toEqual([]);
+    scene.updateMatrixWorld();
+    expectSameDrawing(scene, reader.scene);
+    expect(byId(reader.scene).get(model.uuid)!.parent!.uuid).toBe(arrow.object.uuid);
+    expect(root.children).not.toContain(model);
+  });
+
   it('sends the whole state of an object that moved and changed something else', () => {
     const { scene, model, reader, send } = setup();
     send();

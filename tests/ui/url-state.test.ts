@@ -234,6 +234,19 @@ describe('createUrlState', () => {
     expect(writes).toHaveLength(1);
   });
 
+  it('writes the values as they were written, and the latest write where two schemas share a key', () => {
+    const other = { t: numberParam({ default: 0.5, min: 0, max: 1, digits: 2 }) };
+    const url = createUrlState('slerp', () => undefined);
+    const values = { t: 0.1 };
+    url.write(schema, values);
+    values.t = 0.9;
+    expect(url.href()).toBe('http://host/course/#/slerp?t=0.1');
+    url.write(schema, { t: 0.2 });
+    url.write(other, { t: 0.3 });
+    url.write(schema, { t: 0.4 });
+    expect(url.href()).toBe('http://host/course/#/slerp?t=0.4');
+  });
+
   it('writes nothing once disposed', () => {
     const url = createUrlState('slerp', () => undefined);
     url.write(schema, { t: 0.3 });

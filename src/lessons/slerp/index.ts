@@ -655,7 +655,10 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const moveChart = (): void => chart.setT(state.t);
   const writeReadout = (): void => {
     const n = lerpNorm();
-    setText(readout, `t = ${state.t.toFixed(3)} · lerp |q| = ${fmt(n)}, so q v q* is ${fmt(n * n)} × as long · the model follows ${METHOD_LABELS[state.follow]}`);
+    setText(
+      readout,
+      `t = ${state.t.toFixed(3)} · lerp |q| = ${fmt(n)}, so q v q* is ${fmt(n * n)} × as long · the model follows ${METHOD_LABELS[state.follow]}`,
+    );
   };
   // Run through createLiveViews, which waits for rest or sight: the panels need not wait again.
   const updateEq5 = (): void => eq5Panels.update(state, true);
