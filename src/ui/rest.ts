@@ -11,12 +11,27 @@ export const SETTLE_MS = 400;
 export const MAX_WAIT_MS = 2000;
 
 /**
+ * Runs `work` once `deadline()` (a `performance.now()` time) has passed. A drag moves the deadline
+ * on every step, and this does not restart a timer each time: the one timer looks at the deadline
+ * when it fires, and waits out what is left. Never runs `work` synchronously.
+ */
+export function atDeadline(deadline: () => number, work: () => void): () => void {
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const check = (): void => {
+    const left = deadline() - performance.now();
+    if (left > 1) timer = setTimeout(check, left);
+    else work();
+  };
+  timer = setTimeout(check, Math.max(0, deadline() - performance.now()));
+  return () => clearTimeout(timer);
+}
+
+/**
  * Runs `work` once nothing has changed for {@link SETTLE_MS} (`last` gives the time of the latest
  * change) and the browser is idle, or after `maxWait` ms at the latest (default
  * {@link MAX_WAIT_MS}): what is on screen must catch up during playback, which changes the numbers
  * every 200 ms and never rests. Work for what is off screen passes `Infinity`: it waits for the
- * controls to rest, or for its element to scroll into view. A drag does not restart a timer on
- * every step: the one timer looks at `last` when it fires, and waits out the rest.
+ * controls to rest, or for its element to scroll into view.
  */
 export function whenRested(
   last: () => number,
@@ -24,25 +39,23 @@ export function whenRested(
   maxWait: number = MAX_WAIT_MS,
 ): () => void {
   const start = performance.now();
-  let timer: ReturnType<typeof setTimeout> | undefined;
+  const deadline = () => Math.min(last() + SETTLE_MS, start + maxWait);
+  let cancelTimer: (() => void) | null = null;
   let cancelIdle: (() => void) | null = null;
-  const left = () => Math.min(last() + SETTLE_MS, start + maxWait) - performance.now();
-  const wait = (ms: number) => {
-    timer = setTimeout(() => {
-      const more = left();
-      if (more > 1) return wait(more);
+  const wait = (): void => {
+    cancelTimer = atDeadline(deadline, () => {
+      cancelTimer = null;
       cancelIdle = whenIdle(() => {
         cancelIdle = null;
         // The controls may have moved again while this waited for idle time.
-        const again = left();
-        if (again > 1) wait(again);
+        if (deadline() - performance.now() > 1) wait();
         else work();
       });
-    }, ms);
+    });
   };
-  wait(SETTLE_MS);
+  wait();
   return () => {
-    clearTimeout(timer);
+    cancelTimer?.();
     cancelIdle?.();
   };
 }

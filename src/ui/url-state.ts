@@ -3,6 +3,7 @@
  * A lesson declares a schema of params; malformed or out-of-range ones are ignored (the default is
  * used) and the shell shows a visible notice naming them, while the rest still load.
  */
+import { atDeadline } from './rest';
 
 export interface ParamSpec<T> {
   readonly default: T;
@@ -348,7 +349,7 @@ export function createUrlState(
   // write on every step, and formatting every value each time was a tenth of a millisecond a step.
   const queued = new Map<Schema, Values<Schema>>();
   let pending: URLSearchParams | null = null;
-  let timer: ReturnType<typeof setTimeout> | null = null;
+  let cancelTimer: (() => void) | null = null;
   let last = 0;
   let disposed = false;
 
@@ -372,8 +373,8 @@ export function createUrlState(
   };
 
   function flush(): void {
-    if (timer !== null) clearTimeout(timer);
-    timer = null;
+    cancelTimer?.();
+    cancelTimer = null;
     const next = params();
     if (!next || disposed) return;
     pending = null;
@@ -383,12 +384,6 @@ export function createUrlState(
       history.replaceState(history.state, '', `${location.pathname}${location.search}${hash}`);
     }
   }
-  // One timer for a whole drag, not one set and cleared on every step: it waits out the rest.
-  const settle = (): void => {
-    const wait = last + URL_REST_MS - performance.now();
-    if (wait > 1) timer = setTimeout(settle, wait);
-    else flush();
-  };
   // A reload or a closed tab right after a drag keeps the last values.
   addEventListener('pagehide', flush);
 
@@ -408,7 +403,8 @@ export function createUrlState(
       queued.delete(schema);
       queued.set(schema, { ...values });
       last = performance.now();
-      if (timer === null) timer = setTimeout(settle, URL_REST_MS);
+      // One timer for a whole drag, not one set and cleared on every step.
+      cancelTimer ??= atDeadline(() => last + URL_REST_MS, flush);
     },
     href() {
       flush();
@@ -416,8 +412,8 @@ export function createUrlState(
     },
     flush,
     dispose() {
-      if (timer !== null) clearTimeout(timer);
-      timer = null;
+      cancelTimer?.();
+      cancelTimer = null;
       pending = null;
       queued.clear();
       disposed = true;

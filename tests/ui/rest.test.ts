@@ -3,7 +3,7 @@
  * latest update waits for the controls to rest or for the view to scroll into sight.
  */
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { createLiveViews, SETTLE_MS } from '../../src/ui/rest';
+import { atDeadline, createLiveViews, SETTLE_MS } from '../../src/ui/rest';
 
 /** A stand-in for IntersectionObserver that the test drives by hand. */
 class FakeObserver {
@@ -34,6 +34,44 @@ function offScreen(first: string) {
   FakeObserver.last!.report(text, false);
   return { views, text };
 }
+
+describe('atDeadline', () => {
+  beforeEach(() => vi.useFakeTimers());
+  afterEach(() => vi.useRealTimers());
+
+  it('waits out a deadline that moves on while it waits, and never runs at once', () => {
+    let deadline = performance.now() - 10;
+    let runs = 0;
+    const cancel = atDeadline(
+      () => deadline,
+      () => (runs += 1),
+    );
+    expect(runs).toBe(0);
+    deadline = performance.now() + 300;
+    vi.advanceTimersByTime(200);
+    deadline = performance.now() + 300;
+    vi.advanceTimersByTime(299);
+    expect(runs).toBe(0);
+    vi.advanceTimersByTime(2);
+    expect(runs).toBe(1);
+    vi.advanceTimersByTime(1000);
+    expect(runs).toBe(1);
+    cancel();
+  });
+
+  it('runs nothing once cancelled', () => {
+    let runs = 0;
+    const at = performance.now() + 100;
+    const cancel = atDeadline(
+      () => at,
+      () => (runs += 1),
+    );
+    vi.advanceTimersByTime(50);
+    cancel();
+    vi.advanceTimersByTime(1000);
+    expect(runs).toBe(0);
+  });
+});
 
 describe('createLiveViews', () => {
   beforeEach(() => {
