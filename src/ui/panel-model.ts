@@ -30,10 +30,12 @@ export function checkLine(check: Check): CheckLine {
  * part of a TeX dimension (`0.5em`). Its sign and parentheses belong to the slot, so a number that
  * changes sign while a slider moves is still an in-place update. Symbolic digits (`x_1`, `^2`,
  * `\tfrac{\alpha}{2}`) have no decimal point and are never matched; parentheses after a letter
- * are a function's (`\arccos(-0.5)`), so only the number inside them is the slot.
+ * are a function's (`\arccos(-0.5)`), so only the number inside them is the slot. An angle in
+ * degrees is a number with or without its point: with three significant digits, 99.0° is followed
+ * by 100°, and a slider swept through ±100° would otherwise render its equation again at each step.
  */
 const NUMBER =
-  /(?<![\w.\\])(?:\((?:-?\d+\.\d+|0)\)|-?\d+\.\d+)(?![\d.]|\s*(?:em|ex|pt|mu|px|cm|mm|in)\b)/;
+  /(?<![\w.\\])(?:\((?:-?\d+\.\d+|0)\)|-?\d+\.\d+|-?\d+(?=\^\\circ))(?![\d.]|\s*(?:em|ex|pt|mu|px|cm|mm|in)\b)/;
 /** The sign of a later term of a sum, ` + 0.500` or ` - 0.500` (formatter `term()`). */
 const SIGN = /(?<= )[+-](?= \d+\.\d+)/;
 /**

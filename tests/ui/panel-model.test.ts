@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { checkResidual, eq3, notApplicable } from '../../src/equations';
+import { checkResidual, eq3, notApplicable, taitBryanR } from '../../src/equations';
 import { vec3 } from '../../src/math';
 import {
   changedSlots,
@@ -80,6 +80,18 @@ describe('number slots', () => {
     const b = prepareTex(eq3(vec3(0, 2, 3), vec3(-2, 1, 0.5)).substituted);
     expect(b.shape).toBe(a.shape);
     expect(prepareTex('p_0 + q_{0} + 10^{-4} = 0').values).toEqual(['0']);
+  });
+
+  it('keep the shape when an angle reaches 100°, where the formatter drops its decimal point', () => {
+    const d = Math.PI / 180;
+    const views = [-179, -172, -100, -99, 5, 99.4, 100, 180].map((alpha) =>
+      prepareTex(taitBryanR(alpha * d, 20 * d, 30 * d).substituted),
+    );
+    for (const v of views) expect(v.shape).toBe(views[0]!.shape);
+    expect(views[0]!.values.slice(0, 3)).toEqual(['-179', '20.0', '30.0']);
+    expect(views[6]!.values[0]).toBe('100');
+    // Symbolic integers stay symbolic, and a number before a unit is not a degree.
+    expect(prepareTex('x_{100}^\\circ + 10^{-4} + \\hspace{100em}').values).toEqual([]);
   });
 
   it('change the shape when the structure changes (a number needs scientific notation)', () => {
