@@ -187,7 +187,28 @@ class MathArea {
       event.clipboardData.setData('text/plain', this.tex);
       event.preventDefault();
     });
+    // What overflows changes with the panel's width, when the window is resized.
+    if (typeof ResizeObserver === 'function') {
+      this.resizes = new ResizeObserver(() => this.checkScroll());
+      this.resizes.observe(this.element);
+    }
+    // Prose far from the view is not laid out (content-visibility: auto, app/styles.css), so its
+    // widths are not known until it nears the view: check then.
+    document.addEventListener('contentvisibilityautostatechange', this.onRendered, true);
+    // KaTeX's fonts change the equation's width once they load, and they load when some text
+    // first needs them, which can be after this panel's first check (`fonts.ready` may already
+    // have resolved before they start).
+    document.fonts?.addEventListener('loadingdone', this.onFonts);
   }
+
+  private readonly onFonts = (): void => this.checkScroll();
+
+  private resizes: ResizeObserver | null = null;
+  private readonly onRendered = (event: Event): void => {
+    const skipped = (event as Event & { skipped?: boolean }).skipped;
+    if (!skipped && event.target instanceof Node && event.target.contains(this.element))
+      this.checkScroll();
+  };
 
   get current(): string {
     return this.tex;
@@ -237,9 +258,13 @@ class MathArea {
   /**
    * An equation wider than its panel scrolls sideways; a scrollable region must be reachable with
    * the keyboard (WCAG 2.1.1, axe `scrollable-region-focusable`), so it joins the tab order only
-   * while it overflows. Checked in the frame after each change, and when the fonts load.
+   * while it overflows. Checked in the frame after each change, when the fonts load, and when the
+   * area is resized.
    */
   keyboardScroll(): void {
+    // Skipped content has no widths yet: keep the region as it is (focusable, until shown not to
+    // overflow) and check when it is laid out.
+    if (this.element.checkVisibility?.({ contentVisibilityAuto: true }) === false) return;
     const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
     // This runs after every update: touch the DOM (and the accessibility tree) only on a change.
     if (overflows === this.overflows) return;
@@ -295,6 +320,9 @@ class MathArea {
     this.dropPendingMath();
     this.scrollCheck?.();
     this.scrollCheck = null;
+    this.resizes?.disconnect();
+    document.removeEventListener('contentvisibilityautostatechange', this.onRendered, true);
+    document.fonts?.removeEventListener('loadingdone', this.onFonts);
   }
 
   /** Some number is drawn narrower than the room it keeps (`data-settling` on the area). */
@@ -556,8 +584,6 @@ export function createEquationPanel(
   erratum.append(erratumText, printedButton);
 
   root.append(head, math.element, math.hint, check, notes, erratum, status);
-  // KaTeX's fonts change the equation's width once they load.
-  void document.fonts?.ready.then(() => math.checkScroll());
   host.append(root);
 
   let lastCheck = '';
