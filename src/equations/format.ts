@@ -214,7 +214,10 @@ export function degrees(rad: number): number {
 
 /** An angle as TeX in degrees with a radian gloss: `45.0^\circ` (design/UI.md: degrees in, radians alongside). */
 export function angleTex(rad: number, digits = DEFAULT_DIGITS): string {
-  return `${num(degrees(rad), digits)}^\\circ`;
+  const n = num(degrees(rad), digits);
+  // `1.00 \times 10^{-5}^\circ` is a double superscript, which KaTeX rejects: brace the number.
+  // Only then, so that an ordinary angle stays a live number (ui/panel-model.ts).
+  return n.includes('\\times') ? `{${n}}^\\circ` : `${n}^\\circ`;
 }
 
 /**

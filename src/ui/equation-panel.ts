@@ -402,9 +402,12 @@ class MathArea {
       let k = 0;
       NUMBER_ATOMS.forEach((cls, part) => {
         const atom = atoms[k];
+        // A minus that starts the base of a superscript (`-150^\circ`) is KaTeX's `mbin`.
+        const kind = atom?.classList[0];
         if (
+          atom &&
           wanted[part] !== '' &&
-          atom?.classList[0] === cls &&
+          (kind === cls || (part === 1 && kind === 'mbin')) &&
           atom.textContent === wanted[part]
         ) {
           parts.push(atom);

@@ -71,45 +71,52 @@ test.describe('equation panels', () => {
     await fresh.close();
   });
 
-  test('an angle dragged through ±100°, where it loses its decimal point, is updated in place and looks exactly like the same state rendered afresh', async ({
-    page,
-    browser,
-  }) => {
-    await openLesson(page, 'gimbal', { query: 'alpha=20&beta=30&gamma=40' });
-    const math = (p: Page) => p.locator('.lesson-text .eqp[data-eq="s41-r"] .eqp-math').first();
-    await math(page).scrollIntoViewIfNeeded();
-    await expect(math(page).locator('.katex-html')).toContainText('(20.0∘,30.0∘,40.0∘)');
-    const renders = await math(page).getAttribute('data-renders');
-    await page
-      .locator('.lesson-controls input[type="range"]')
-      .first()
-      .evaluate(async (slider: HTMLInputElement) => {
-        for (const value of ['99', '100', '150', '-150', '-99', '-179']) {
-          slider.value = value;
-          slider.dispatchEvent(new Event('input', { bubbles: true }));
-          await new Promise((done) => setTimeout(done, 120));
-        }
-      });
-    await expect(math(page).locator('.katex-html')).toContainText('(−179∘,30.0∘,40.0∘)');
-    expect(await math(page).getAttribute('data-renders')).toBe(renders);
+  for (const { from, drag, shown } of [
+    { from: '20', drag: ['99', '100', '150', '-150', '-99', '-179'], shown: '(−179∘,30.0∘,40.0∘)' },
+    // From a negative angle: KaTeX draws the minus of a superscript's base as a binary atom.
+    { from: '-150', drag: ['-179', '-99', '5', '120'], shown: '(120∘,30.0∘,40.0∘)' },
+  ])
+    test(`an angle dragged from ${from}° through ±100°, where it loses its decimal point, is updated in place and looks exactly like the same state rendered afresh`, async ({
+      page,
+      browser,
+    }) => {
+      await openLesson(page, 'gimbal', { query: `alpha=${from}&beta=30&gamma=40` });
+      const math = (p: Page) => p.locator('.lesson-text .eqp[data-eq="s41-r"] .eqp-math').first();
+      await math(page).scrollIntoViewIfNeeded();
+      await expect(math(page).locator('.katex-html')).toContainText(
+        `(${from.replace('-', '−')}${from.length < 3 ? '.0' : ''}∘,30.0∘,40.0∘)`,
+      );
+      const renders = await math(page).getAttribute('data-renders');
+      await page
+        .locator('.lesson-controls input[type="range"]')
+        .first()
+        .evaluate(async (slider: HTMLInputElement, values: string[]) => {
+          for (const value of values) {
+            slider.value = value;
+            slider.dispatchEvent(new Event('input', { bubbles: true }));
+            await new Promise((done) => setTimeout(done, 120));
+          }
+        }, drag);
+      await expect(math(page).locator('.katex-html')).toContainText(shown);
+      expect(await math(page).getAttribute('data-renders')).toBe(renders);
 
-    await expect(math(page)).not.toHaveAttribute('data-settling');
-    const fresh = await browser.newPage({ viewport: page.viewportSize()! });
-    await fresh.goto(`./${await settledHash(page)}`);
-    await expect(math(fresh).locator('.katex-html')).toContainText('(−179∘,30.0∘,40.0∘)');
-    await math(fresh).scrollIntoViewIfNeeded();
-    const shot = async (p: Page) => {
-      await p.evaluate(() => document.fonts.ready);
-      return math(p).locator('.katex-display').screenshot({ animations: 'disabled' });
-    };
-    expect((await shot(page)).equals(await shot(fresh))).toBe(true);
-    const mathml = (p: Page) =>
-      math(p)
-        .locator('.katex-mathml')
-        .evaluate((e) => e.innerHTML);
-    await expect.poll(() => mathml(page)).toBe(await mathml(fresh));
-    await fresh.close();
-  });
+      await expect(math(page)).not.toHaveAttribute('data-settling');
+      const fresh = await browser.newPage({ viewport: page.viewportSize()! });
+      await fresh.goto(`./${await settledHash(page)}`);
+      await expect(math(fresh).locator('.katex-html')).toContainText(shown);
+      await math(fresh).scrollIntoViewIfNeeded();
+      const shot = async (p: Page) => {
+        await p.evaluate(() => document.fonts.ready);
+        return math(p).locator('.katex-display').screenshot({ animations: 'disabled' });
+      };
+      expect((await shot(page)).equals(await shot(fresh))).toBe(true);
+      const mathml = (p: Page) =>
+        math(p)
+          .locator('.katex-mathml')
+          .evaluate((e) => e.innerHTML);
+      await expect.poll(() => mathml(page)).toBe(await mathml(fresh));
+      await fresh.close();
+    });
 
   test('a number that gets narrower closes up at once after one change, but keeps its room during a drag until the controls rest', async ({
     page,

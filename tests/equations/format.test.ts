@@ -1,6 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { assertTex } from '../../src/ui/katex';
 import {
+  angleTex,
   factor,
   formatPlain,
   matTex,
@@ -58,6 +60,18 @@ describe('num', () => {
   it('never prints NaN or Infinity', () => {
     expect(num(Number.NaN)).not.toMatch(/NaN|Infinity/);
     expect(num(Infinity)).not.toMatch(/NaN|Infinity/);
+  });
+});
+
+describe('angles', () => {
+  it('print in degrees with the degree sign, and stay valid TeX in scientific notation', () => {
+    expect(angleTex(Math.PI / 4)).toBe('45.0^\\circ');
+    expect(angleTex(-Math.PI)).toBe('-180^\\circ');
+    // 1e-4° is below fixed point's reach: a bare `… 10^{-4}^\circ` would be a double superscript.
+    const tiny = angleTex((1e-5 * Math.PI) / 180);
+    expect(tiny).toBe('{1.00 \\times 10^{-5}}^\\circ');
+    for (const tex of [tiny, angleTex(Math.PI / 4), angleTex(1e30)])
+      expect(() => assertTex(tex)).not.toThrow();
   });
 });
 
