@@ -258,14 +258,20 @@ class MathArea {
   /**
    * An equation wider than its panel scrolls sideways; a scrollable region must be reachable with
    * the keyboard (WCAG 2.1.1, axe `scrollable-region-focusable`), so it joins the tab order only
-   * while it overflows. Checked in the frame after each change, when the fonts load, and when the
-   * area is resized.
+   * while it overflows. Checked in the frame after each change, when fonts load, when the area is
+   * resized, and when the prose around it is first laid out.
    */
   keyboardScroll(): void {
-    // Skipped content has no widths yet: keep the region as it is (focusable, until shown not to
-    // overflow) and check when it is laid out.
+    // In a block skipped by content-visibility, reading widths would lay the block out, which is
+    // the work skipping saves: keep the region as it is (focusable until shown not to overflow)
+    // and check when the block is laid out.
     if (this.element.checkVisibility?.({ contentVisibilityAuto: true }) === false) return;
     const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
+    // Taking a focused element out of the tab order would drop the focus to the page.
+    if (!overflows && this.overflows !== false && document.activeElement === this.element) {
+      this.element.addEventListener('blur', () => this.checkScroll(), { once: true });
+      return;
+    }
     // This runs after every update: touch the DOM (and the accessibility tree) only on a change.
     if (overflows === this.overflows) return;
     this.overflows = overflows;

@@ -118,6 +118,25 @@ test.describe('equation panels', () => {
       await fresh.close();
     });
 
+  test('a wide equation far down the page, not yet laid out, is reachable with the keyboard and says it scrolls once it is', async ({
+    page,
+  }) => {
+    await page.setViewportSize({ width: 1280, height: 500 });
+    // The default vectors: Eq 3 is a little wider than its panel.
+    await openLesson(page, 'cross-product');
+    const area = eq3Math(page);
+    await expect(area).toBeAttached();
+    // Far below the view, its block is skipped (content-visibility), and it stays focusable.
+    expect(await area.evaluate((e) => e.checkVisibility({ contentVisibilityAuto: true }))).toBe(
+      false,
+    );
+    await expect(area).toHaveAttribute('tabindex', '0');
+    await area.scrollIntoViewIfNeeded();
+    await expect(area).toHaveAttribute('role', 'region');
+    await expect(area).toHaveAttribute('aria-label', /scrolls sideways$/);
+    expect(await area.evaluate((e) => e.scrollWidth > e.clientWidth + 1)).toBe(true);
+  });
+
   test('a number that gets narrower closes up at once after one change, but keeps its room during a drag until the controls rest', async ({
     page,
     browser,
