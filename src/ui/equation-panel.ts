@@ -204,6 +204,8 @@ class MathArea {
   private readonly onFonts = (): void => this.checkScroll();
 
   private resizes: ResizeObserver | null = null;
+  /** A check found the focused region no longer overflows, and waits for it to lose focus. */
+  private awaitingBlur = false;
   private readonly onRendered = (event: Event): void => {
     const skipped = (event as Event & { skipped?: boolean }).skipped;
     if (!skipped && event.target instanceof Node && event.target.contains(this.element))
@@ -269,7 +271,18 @@ class MathArea {
     const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
     // Taking a focused element out of the tab order would drop the focus to the page.
     if (!overflows && this.overflows !== false && document.activeElement === this.element) {
-      this.element.addEventListener('blur', () => this.checkScroll(), { once: true });
+      // Once per focus, however many updates check while it lasts.
+      if (!this.awaitingBlur) {
+        this.awaitingBlur = true;
+        this.element.addEventListener(
+          'blur',
+          () => {
+            this.awaitingBlur = false;
+            this.checkScroll();
+          },
+          { once: true },
+        );
+      }
       return;
     }
     // This runs after every update: touch the DOM (and the accessibility tree) only on a change.
