@@ -6,17 +6,21 @@
  */
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
+import { PUNCT_CLASS } from './math-text';
 
 /**
  * KaTeX options shared by every render. `trust` admits only `\htmlData`, which the equation panel
- * uses to tag live numbers so that it can update them in place; `strict` silences the warning
- * that `\htmlData` is an HTML extension, and keeps every other warning.
+ * uses to tag live numbers so that it can update them in place, and `\htmlClass{math-punct}`,
+ * which marks prose punctuation bound to a formula (./math-text); `strict` silences the warning
+ * that these are HTML extensions, and keeps every other warning.
  */
 const BASE = {
   output: 'htmlAndMathml',
   throwOnError: false,
   errorColor: '#D55E00',
-  trust: (context: { command: string }) => context.command === '\\htmlData',
+  trust: (context: { command: string; class?: string }) =>
+    context.command === '\\htmlData' ||
+    (context.command === '\\htmlClass' && context.class === PUNCT_CLASS),
   strict: (errorCode: string) => (errorCode === 'htmlExtension' ? 'ignore' : 'warn'),
 } as const;
 

@@ -4,17 +4,28 @@
  * user input (for text that must not be parsed as HTML, use ./prose).
  */
 import { renderTex } from './katex';
+import { punctuatedTex, splitMathText } from './math-text';
 
 /** Inline KaTeX for a TeX string. */
 export function tex(source: string): string {
   return renderTex(source, { inline: true });
 }
 
+/**
+ * Trusted HTML with each `$…$` rendered as inline TeX. Punctuation touching a formula is drawn
+ * with it, so that no line starts with it (see ./math-text).
+ */
+export function mathHtml(html: string): string {
+  return splitMathText(html)
+    .map((part) => (part.kind === 'text' ? part.text : tex(punctuatedTex(part))))
+    .join('');
+}
+
 /** A paragraph from trusted HTML in which `$…$` is inline TeX. */
 export function para(html: string, className?: string): HTMLParagraphElement {
   const p = document.createElement('p');
   if (className) p.className = className;
-  p.innerHTML = html.replace(/\$([^$]+)\$/g, (_m, t: string) => tex(t));
+  p.innerHTML = mathHtml(html);
   return p;
 }
 

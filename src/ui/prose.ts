@@ -3,21 +3,23 @@
  * (inline), and section headings. Text is set as text, never parsed as HTML.
  */
 import { renderTex } from './katex';
+import { type MathPart, punctuatedTex, splitMathText } from './math-text';
 
-/** Appends text to `parent`, rendering each `$…$` span with KaTeX (inline). */
+/** A formula of the prose as inline KaTeX, with the punctuation bound to it (see ./math-text). */
+export function inlineMath(part: MathPart): HTMLSpanElement {
+  const span = document.createElement('span');
+  span.className = 'inline-math';
+  span.innerHTML = renderTex(punctuatedTex(part), { inline: true });
+  return span;
+}
+
+/**
+ * Appends text to `parent`, rendering each `$…$` span with KaTeX (inline). Punctuation touching a
+ * formula is drawn with it, so that no line starts with it (see ./math-text).
+ */
 export function appendMath(parent: HTMLElement, text: string): void {
-  const parts = text.split('$');
-  parts.forEach((part, i) => {
-    if (part === '') return;
-    if (i % 2 === 1) {
-      const span = document.createElement('span');
-      span.className = 'inline-math';
-      span.innerHTML = renderTex(part, { inline: true });
-      parent.append(span);
-    } else {
-      parent.append(part);
-    }
-  });
+  for (const part of splitMathText(text))
+    parent.append(part.kind === 'text' ? part.text : inlineMath(part));
 }
 
 /** A paragraph of prose with inline maths. Extra nodes (links, buttons) are appended after it. */

@@ -115,6 +115,67 @@ export async function horizontalOverflow(page: Page): Promise<number> {
   );
 }
 
+/**
+ * Line breaks in the reading column that tear punctuation from a formula: a line that starts
+ * with a closing mark (".", ",", ")", "”"…) right after maths, or ends with an opening one ("(",
+ * "“") right before maths. Each KaTeX block counts as one item, like a word. Every block of the
+ * prose is laid out first, including those `content-visibility` has not reached yet.
+ */
+export async function tornPunctuation(page: Page): Promise<string[]> {
+  await page.addStyleTag({
+    content: '.lesson-text :is(p, li, .eqp) { content-visibility: visible !important; }',
+  });
+  return page.evaluate(async () => {
+    await document.fonts.ready;
+    const CLOSING = /[.,;:!?)\]’”…]/;
+    const OPENING = /[([‘“]/;
+    type Item = { text: string; math: boolean; top: number; bottom: number };
+    const torn: string[] = [];
+    for (const block of document.querySelectorAll('.lesson-text :is(p, li)')) {
+      const items: Item[] = [];
+      const walk = (node: Node): void => {
+        if (node instanceof Element) {
+          if (node.matches('.katex-mathml, .katex-display, .eqp')) return;
+          if (node.matches('.katex-base')) {
+            const r = node.getBoundingClientRect();
+            if (r.width > 0)
+              items.push({
+                text: node.textContent ?? '',
+                math: true,
+                top: r.top,
+                bottom: r.bottom,
+              });
+            return;
+          }
+          for (const child of node.childNodes) walk(child);
+          return;
+        }
+        if (node.nodeType !== Node.TEXT_NODE) return;
+        const data = (node as Text).data;
+        const range = document.createRange();
+        for (let i = 0; i < data.length; i++) {
+          if (/\s/.test(data[i]!)) continue;
+          range.setStart(node, i);
+          range.setEnd(node, i + 1);
+          const r = range.getClientRects()[0];
+          if (r) items.push({ text: data[i]!, math: false, top: r.top, bottom: r.bottom });
+        }
+      };
+      walk(block);
+      for (let i = 1; i < items.length; i++) {
+        const [before, item] = [items[i - 1]!, items[i]!];
+        if (item.top < before.bottom - 1) continue; // the same line
+        const where = `${block.textContent?.slice(0, 40)}…`;
+        if (before.math && !item.math && CLOSING.test(item.text))
+          torn.push(`“${item.text}” starts a line after maths in “${where}”`);
+        if (item.math && !before.math && OPENING.test(before.text))
+          torn.push(`“${before.text}” ends a line before maths in “${where}”`);
+      }
+    }
+    return torn;
+  });
+}
+
 /** The hash once the lesson's (coalesced) state writes have landed and it stops changing. */
 export async function settledHash(page: Page): Promise<string> {
   let previous = '';

@@ -7,6 +7,7 @@ import {
   openLesson,
   seriousA11yViolations,
   test,
+  tornPunctuation,
 } from './fixtures';
 
 for (const [index, lesson] of LESSONS.entries()) {
@@ -84,6 +85,16 @@ for (const [index, lesson] of LESSONS.entries()) {
       await page.locator('.stage-reset').tap();
       expect(errors).toEqual([]);
       await context.close();
+    });
+
+    test('never tears punctuation from a formula at a line break, on a desktop or a phone', async ({
+      page,
+    }) => {
+      for (const width of [1280, 390]) {
+        await page.setViewportSize({ width, height: 844 });
+        await openLesson(page, lesson.id);
+        expect(await tornPunctuation(page), `at ${width} px`).toEqual([]);
+      }
     });
 
     test('a “Skip to the controls” link near the top takes keyboard users to the first control', async ({

@@ -24,7 +24,8 @@ import {
   uniqueId,
 } from '../../ui/controls';
 import { mountEquationPanels } from '../../ui/equation-panel';
-import { renderTex } from '../../ui/katex';
+import { bindPunctuation, InlineTex } from '../../ui/math-text';
+import { inlineMath } from '../../ui/prose';
 import { createQuatField, type QuatField } from '../../ui/quat-field';
 import { createLiveViews } from '../../ui/rest';
 import { setText } from '../../ui/text';
@@ -61,23 +62,22 @@ const T_STEP = 0.001;
 /** Seconds for t to run from 0 to 1 while playing: slow enough to watch the speeds differ. */
 const PLAY_SECONDS = 4;
 
+/** An element with `children`; each `m()` among them is rendered with the punctuation next to it. */
 function el<K extends keyof HTMLElementTagNameMap>(
   tag: K,
   className?: string,
-  ...children: (Node | string)[]
+  ...children: (Node | string | InlineTex)[]
 ): HTMLElementTagNameMap[K] {
   const node = document.createElement(tag);
   if (className) node.className = className;
-  node.append(...children);
+  for (const child of bindPunctuation(children))
+    node.append(typeof child === 'object' && 'kind' in child ? inlineMath(child) : child);
   return node;
 }
 
-/** Inline KaTeX. */
-function m(tex: string): HTMLElement {
-  const span = document.createElement('span');
-  span.className = 'math-inline';
-  span.innerHTML = renderTex(tex, { inline: true });
-  return span;
+/** Inline KaTeX, drawn by the `el` it is a child of. */
+function m(tex: string): InlineTex {
+  return new InlineTex(tex);
 }
 
 /** A live number in the prose: a span whose text `render()` rewrites. */
@@ -364,8 +364,9 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     h.id = id;
     return h;
   };
-  const p = (...children: (Node | string)[]) => el('p', undefined, ...children);
-  const aside = (...children: (Node | string)[]) => el('p', 'slerp-erratum', ...children);
+  const p = (...children: (Node | string | InlineTex)[]) => el('p', undefined, ...children);
+  const aside = (...children: (Node | string | InlineTex)[]) =>
+    el('p', 'slerp-erratum', ...children);
 
   text.append(
     h2('4.2 Computer graphics and quaternions', 'slerp-graphics'),

@@ -1,0 +1,89 @@
+/**
+ * Splits prose with `$…$` inline TeX into text and maths, binding punctuation that touches a
+ * formula to it. KaTeX draws a formula as a row of inline blocks, and Chromium may break a line
+ * on either side of an inline block even where the text rules forbid it: "q*" at a line's end
+ * and ". Try" at the next line's start. Neither `white-space: nowrap` around both nor a word
+ * joiner stops that, so the punctuation goes inside the formula's last block instead
+ * (`punctuatedTex`), drawn in the prose's font. Pure: no DOM, for both prose helpers.
+ */
+
+/** One run of prose: plain text, or a formula with the punctuation that must stay on its line. */
+export type MathTextPart =
+  | { readonly kind: 'text'; readonly text: string }
+  | {
+      readonly kind: 'math';
+      readonly tex: string;
+      /** Opening brackets or quotes right before the `$`, with no space between. */
+      readonly lead: string;
+      /** Closing punctuation right after the closing `$`. */
+      readonly trail: string;
+    };
+
+/** A formula of the prose, with the punctuation bound to it. */
+export type MathPart = Extract<MathTextPart, { kind: 'math' }>;
+
+// Opening marks before a formula and closing marks after it: a line must not end on the first
+// kind, nor start with the second. A dash or a space between them and the maths may still break.
+const OPENING = '(\\[‘“';
+const CLOSING = '.,;:!?)\\]’”…';
+const MATH = new RegExp(`([${OPENING}]*)\\$([^$]+)\\$([${CLOSING}]*)`, 'g');
+const OPENING_AT_END = new RegExp(`[${OPENING}]+$`);
+const CLOSING_AT_START = new RegExp(`^[${CLOSING}]+`);
+
+/** A formula among a paragraph's children (see `bindPunctuation`). */
+export class InlineTex {
+  constructor(readonly tex: string) {}
+}
+
+/** The parts of `text` in order. An unmatched `$` stays in the text. */
+export function splitMathText(text: string): MathTextPart[] {
+  const parts: MathTextPart[] = [];
+  let at = 0;
+  for (const match of text.matchAll(MATH)) {
+    const index = match.index;
+    if (index > at) parts.push({ kind: 'text', text: text.slice(at, index) });
+    parts.push({ kind: 'math', lead: match[1]!, tex: match[2]!, trail: match[3]! });
+    at = index + match[0].length;
+  }
+  if (at < text.length) parts.push({ kind: 'text', text: text.slice(at) });
+  return parts;
+}
+
+/**
+ * A paragraph's children with each `InlineTex` as a math part, binding to it the punctuation that
+ * touches it in the strings on either side, as `splitMathText` does within one string. Strings
+ * left empty are dropped; other children pass through.
+ */
+export function bindPunctuation<T>(
+  children: readonly (T | string | InlineTex)[],
+): (T | string | MathPart)[] {
+  const out: (T | string | MathPart)[] = [...children].map((child) =>
+    child instanceof InlineTex ? { kind: 'math', tex: child.tex, lead: '', trail: '' } : child,
+  );
+  children.forEach((child, i) => {
+    if (!(child instanceof InlineTex)) return;
+    const before = out[i - 1];
+    const after = out[i + 1];
+    const lead = typeof before === 'string' ? (OPENING_AT_END.exec(before)?.[0] ?? '') : '';
+    const trail = typeof after === 'string' ? (CLOSING_AT_START.exec(after)?.[0] ?? '') : '';
+    if (typeof before === 'string' && lead) out[i - 1] = before.slice(0, -lead.length);
+    if (typeof after === 'string' && trail) out[i + 1] = after.slice(trail.length);
+    out[i] = { kind: 'math', tex: child.tex, lead, trail };
+  });
+  return out.filter((child) => child !== '');
+}
+
+/** The class that draws a formula's bound punctuation in the prose's font (styles.css). */
+export const PUNCT_CLASS = 'math-punct';
+
+/**
+ * The TeX of a formula with its bound punctuation as text at either end. KaTeX breaks a formula
+ * only after a top-level relation or operator, so the marks share a block with the maths next to
+ * them, and the MathML that screen readers read has them too. `tex` is not braced: a group would
+ * stop the formula breaking where it may.
+ */
+export function punctuatedTex(part: MathPart): string {
+  const mark = (text: string): string =>
+    text ? `\\htmlClass{${PUNCT_CLASS}}{\\text{${text}}}` : '';
+  return `${mark(part.lead)}${part.tex}${mark(part.trail)}`;
+}
