@@ -215,9 +215,10 @@ export function degrees(rad: number): number {
 /** An angle as TeX in degrees with a radian gloss: `45.0^\circ` (design/UI.md: degrees in, radians alongside). */
 export function angleTex(rad: number, digits = DEFAULT_DIGITS): string {
   const n = num(degrees(rad), digits);
-  // `1.00 \times 10^{-5}^\circ` is a double superscript, which KaTeX rejects: brace the number.
+  // `1.00 \times 10^{-5}^\circ` is a double superscript, which KaTeX rejects. Braces would put the
+  // degree sign on the exponent's shoulder, where it reads as 10^{-5°}: bracket the number.
   // Only then, so that an ordinary angle stays a live number (ui/panel-model.ts).
-  return n.includes('\\times') ? `{${n}}^\\circ` : `${n}^\\circ`;
+  return n.includes('\\times') ? `(${n})^\\circ` : `${n}^\\circ`;
 }
 
 /**

@@ -69,7 +69,7 @@ describe('angles', () => {
     expect(angleTex(-Math.PI)).toBe('-180^\\circ');
     // 1e-4° is below fixed point's reach: a bare `… 10^{-4}^\circ` would be a double superscript.
     const tiny = angleTex((1e-5 * Math.PI) / 180);
-    expect(tiny).toBe('{1.00 \\times 10^{-5}}^\\circ');
+    expect(tiny).toBe('(1.00 \\times 10^{-5})^\\circ');
     for (const tex of [tiny, angleTex(Math.PI / 4), angleTex(1e30)])
       expect(() => assertTex(tex)).not.toThrow();
   });
