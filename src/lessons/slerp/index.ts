@@ -71,7 +71,7 @@ function el<K extends keyof HTMLElementTagNameMap>(
   const node = document.createElement(tag);
   if (className) node.className = className;
   for (const child of bindPunctuation(children))
-    node.append(typeof child === 'object' && 'kind' in child ? inlineMath(child) : child);
+    node.append(typeof child === 'string' || child instanceof Node ? child : inlineMath(child));
   return node;
 }
 
