@@ -687,7 +687,8 @@ export function createEquationPanel(
     }
 
     const e = view.erratum;
-    const erratumKey = e ? `${e.id}|${e.printedNote}|${printed}` : '';
+    // As printed, the note says what the check shows: a wrong form can still hold at some values.
+    const erratumKey = e ? `${e.id}|${e.printedNote}|${printed}|${printed ? line.status : ''}` : '';
     if (erratumKey !== lastErratum) {
       erratum.hidden = !e;
       if (e) {
@@ -695,11 +696,13 @@ export function createEquationPanel(
         entry.href = `#/errata?entry=${e.id}`;
         entry.setAttribute('aria-label', `Erratum ${e.id} on the errata page`);
         if (printed) {
-          erratumText.replaceChildren(
-            'Shown as the paper prints it (',
-            entry,
-            '); the check shows it failing for these numbers.',
-          );
+          const outcome =
+            line.status === 'fails'
+              ? 'the check shows it failing for these numbers.'
+              : line.status === 'holds'
+                ? 'it happens to hold for these numbers. Try others to see it fail.'
+                : 'the check does not apply to these numbers.';
+          erratumText.replaceChildren('Shown as the paper prints it (', entry, '); ', outcome);
         } else {
           const tex = make('span', 'eqp-erratum-tex');
           tex.innerHTML = renderTex(e.printedNote, { inline: true });

@@ -67,8 +67,13 @@ test.describe('lesson euler-matrices', () => {
     const rz = page.locator('[data-eq="s31-rz"]');
     await expect(rz).toHaveClass(/is-printed/);
     await expect(rz.locator('.eqp-check')).toContainText('✗ fails');
+    // The note under the panel says what the check shows, not that it always fails.
+    const note = rz.locator('.eqp-erratum');
+    await expect(note).toContainText('the check shows it failing for these numbers');
     await page.getByRole('button', { name: 'θ = 180° (the paper’s example)' }).click();
     await expect(rz.locator('.eqp-check')).toContainText('✓ holds');
+    await expect(note).not.toContainText('failing');
+    await expect(note).toContainText('happens to hold for these numbers');
   });
 
   test('the “See E7 at θ = 30°” link keeps the airplane’s angles and opens R_z as printed', async ({
