@@ -95,6 +95,9 @@ test.describe('lesson euler-matrices', () => {
     await field.fill('0, 0, 0');
     await expect(field).toHaveAttribute('aria-invalid', 'true');
     await expect(page.locator('.control-axis .control-error')).toContainText('no direction');
+    await expect(page.locator('.control-axis .control-error')).toContainText(
+      'Still using 1, 0, 0.',
+    );
     const panel = page.locator('[data-eq="s31-axis-angle"]');
     await expect(panel.locator('.eqp-check')).toContainText('✓ holds');
     await expect(panel).not.toContainText('NaN');

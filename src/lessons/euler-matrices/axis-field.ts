@@ -23,21 +23,22 @@ export function parseAxis(text: string): { ok: true; value: Vec3 } | { ok: false
   if (body === '')
     return { ok: false, error: 'Type three numbers for the axis, for example 0, 0, 1.' };
   const parts = body.split(/\s*[,;]\s*|\s+/).filter((p) => p !== '');
-  if (parts.length !== 3) {
-    return {
-      ok: false,
-      error: `An axis has three components; you typed ${parts.length}. Try 0, 0, 1.`,
-    };
-  }
   const nums = parts.map((p) =>
     /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(p) ? Number(p) : Number.NaN,
   );
+  // A word first: "abc" is one part, and "you typed 1" would not say what is wrong with it.
   const bad = parts.find((_, i) => !Number.isFinite(nums[i]!));
   if (bad !== undefined)
     return {
       ok: false,
       error: `“${bad}” is not a number. Use digits, a point and a minus sign, like −0.5.`,
     };
+  if (parts.length !== 3) {
+    return {
+      ok: false,
+      error: `An axis has three components; you typed ${parts.length}. Try 0, 0, 1.`,
+    };
+  }
   const [x, y, z] = nums as [number, number, number];
   if (Math.max(Math.abs(x), Math.abs(y), Math.abs(z)) > 100) {
     return {
@@ -88,7 +89,9 @@ export function createAxisField(options: {
   input.setAttribute('aria-describedby', `${id}-hint`);
   let message: string | null = null;
 
+  let last = options.value;
   const set = (value: Vec3): void => {
+    last = value;
     input.value = show(value);
     message = null;
     input.removeAttribute('aria-invalid');
@@ -102,12 +105,13 @@ export function createAxisField(options: {
       input.removeAttribute('aria-invalid');
       input.setAttribute('aria-describedby', `${id}-hint`);
       error.hidden = true;
+      last = parsed.value;
       options.onChange(parsed.value);
     } else {
       message = parsed.error;
       input.setAttribute('aria-invalid', 'true');
       input.setAttribute('aria-describedby', `${id}-hint ${id}-error`);
-      error.textContent = `${parsed.error} Still using the last valid axis.`;
+      error.textContent = `${parsed.error} Still using ${show(last)}.`;
       error.hidden = false;
     }
   });

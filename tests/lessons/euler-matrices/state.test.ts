@@ -82,5 +82,8 @@ describe('the axis field', () => {
     expect(!two.ok && two.error).toContain('three components');
     const word = parseAxis('1, a, 2');
     expect(!word.ok && word.error).toContain('“a” is not a number');
+    // A lone word is not "one component": it is not a number.
+    const lone = parseAxis('abc');
+    expect(!lone.ok && lone.error).toContain('“abc” is not a number');
   });
 });
