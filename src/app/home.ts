@@ -1,4 +1,5 @@
 /** The home page: the paper, then one card per lesson in the paper's order, then the errata link. */
+import { ERRATA_COUNTS } from '../equations/errata-counts';
 import { lessons } from '../lessons/registry';
 import { el, PAPER, setMeta, SITE } from './dom';
 
@@ -50,7 +51,7 @@ export function mountHome(host: HTMLElement): { dispose(): void } {
     el(
       'p',
       {},
-      'The paper has about 25 mistakes: signs, swapped indices, a wrong matrix. Each lesson shows the correct form and says what the paper printed. ',
+      `The paper has ${ERRATA_COUNTS.wrong} mistakes and ${ERRATA_COUNTS.typo} typos (signs, swapped indices, a wrong matrix), and ${ERRATA_COUNTS.precondition} statements that hold only under a condition it does not state. Each lesson shows the correct form and says what the paper printed. `,
       el('a', { attrs: { href: '#/errata' }, text: 'Read the full errata' }),
       '.',
     ),

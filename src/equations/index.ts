@@ -54,4 +54,5 @@ export {
   type ErratumKind,
   type LessonId,
 } from './errata';
+export { ERRATA_COUNTS } from './errata-counts';
 export type { Imaginary } from './forms';

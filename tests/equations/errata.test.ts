@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   ERRATA,
+  ERRATA_COUNTS,
   axisAngleQuat,
   axisMatrix,
   deepLink,
@@ -91,6 +92,12 @@ function linkedView(equation: string, p: Readonly<Record<string, string>>): Equa
 }
 
 describe('the errata data', () => {
+  it('has as many entries of each kind as the home page says (ERRATA_COUNTS)', () => {
+    const counts = { wrong: 0, typo: 0, precondition: 0, matlab: 0 };
+    for (const entry of ERRATA) counts[entry.kind] += 1;
+    expect(counts).toEqual(ERRATA_COUNTS);
+  });
+
   it('has every "Wrong" entry E1–E14 of ERRATA.md', () => {
     const table = section('Wrong (the app must correct these)');
     const ids = [...table.matchAll(/^\| (E\d+) \|/gm)].map((m) => m[1]);
