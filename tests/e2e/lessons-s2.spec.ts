@@ -203,6 +203,18 @@ test.describe('algebra lesson', () => {
     await expect(page.locator('.al-cell[data-cell="kj"]')).toBeFocused();
     await expect(page.locator('.al-cell[data-cell="kj"]')).toHaveText('i');
     await expect.poll(() => page.evaluate(() => location.hash)).toContain('cell=kj');
+    // Home and End go to the row's ends (with Ctrl, the grid's) and leave the page where it was.
+    const scrolled = () => page.evaluate(() => scrollY);
+    const before = await scrolled();
+    await page.keyboard.press('Home');
+    await expect(page.locator('.al-cell[data-cell="ki"]')).toBeFocused();
+    await page.keyboard.press('End');
+    await expect(page.locator('.al-cell[data-cell="kk"]')).toBeFocused();
+    await page.keyboard.press('Control+Home');
+    await expect(page.locator('.al-cell[data-cell="ii"]')).toBeFocused();
+    await page.keyboard.press('Control+End');
+    await expect(page.locator('.al-cell[data-cell="kk"]')).toBeFocused();
+    expect(await scrolled()).toBe(before);
   });
 
   test('the E4 deep link shows a pair that commutes, and the preset finds another', async ({

@@ -101,7 +101,9 @@ export function createTable(onPick: (cell: Cell) => void): TableWidget {
   table.append(caption, thead, tbody);
   wrap.append(table);
 
-  // Arrow keys move between the nine entries (a grid is one tab stop).
+  // Arrow keys move between the nine entries (a grid is one tab stop); Home and End go to the
+  // row's ends, and with Ctrl to the grid's, as in the ARIA grid pattern. Left to the browser,
+  // they would scroll the page away from the focused entry.
   const onKey = (event: KeyboardEvent): void => {
     const target = event.target as HTMLElement;
     const cell = target.dataset.cell as Cell | undefined;
@@ -113,6 +115,8 @@ export function createTable(onPick: (cell: Cell) => void): TableWidget {
     else if (event.key === 'ArrowLeft') col = (col + 2) % 3;
     else if (event.key === 'ArrowDown') row = (row + 1) % 3;
     else if (event.key === 'ArrowUp') row = (row + 2) % 3;
+    else if (event.key === 'Home') [row, col] = [event.ctrlKey ? 0 : row, 0];
+    else if (event.key === 'End') [row, col] = [event.ctrlKey ? 2 : row, 2];
     else return;
     event.preventDefault();
     const next = CELLS[row * 3 + col] as Cell;
