@@ -5,6 +5,7 @@
  */
 import { quatPlain as quatText } from '../equations';
 import { parseQuaternion, type Quat } from '../math';
+import { QUAT_PART_LIMIT } from './url-state';
 import './quat-field.css';
 
 export interface QuatFieldOptions {
@@ -33,6 +34,7 @@ export interface QuatField {
 }
 
 let serial = 0;
+const LIMIT_TEXT = QUAT_PART_LIMIT.toLocaleString('en');
 
 export function createQuatField(options: QuatFieldOptions): QuatField {
   serial += 1;
@@ -90,6 +92,13 @@ export function createQuatField(options: QuatFieldOptions): QuatField {
     const parsed = parseQuaternion(text);
     if (!parsed.ok) {
       showError(`${parsed.error} Still using ${quatText(value, digits)}.`);
+      return;
+    }
+    const { w, x, y, z } = parsed.value;
+    if (Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z)) > QUAT_PART_LIMIT) {
+      showError(
+        `Keep each part between −${LIMIT_TEXT} and ${LIMIT_TEXT}, so that a link can hold it. Still using ${quatText(value, digits)}.`,
+      );
       return;
     }
     const problem = options.validate?.(parsed.value) ?? null;

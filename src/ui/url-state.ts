@@ -210,6 +210,12 @@ export function vec3Param(options: {
   };
 }
 
+/**
+ * The largest part of a quaternion a link carries. A quaternion field accepts no more, so that
+ * every value typed can be shared and reloaded, and products stay far from overflow.
+ */
+export const QUAT_PART_LIMIT = 1e6;
+
 /** A quaternion written `w,x,y,z` (scalar first, like the paper's a + bi + cj + dk). */
 export function quatParam(options: {
   default: { w: number; x: number; y: number; z: number };
@@ -218,7 +224,12 @@ export function quatParam(options: {
 }): ParamSpec<{ w: number; x: number; y: number; z: number }> {
   const d = options.default;
   const list = listParam(
-    numberParam({ default: 0, min: -1e6, max: 1e6, digits: options.digits ?? 4 }),
+    numberParam({
+      default: 0,
+      min: -QUAT_PART_LIMIT,
+      max: QUAT_PART_LIMIT,
+      digits: options.digits ?? 4,
+    }),
     {
       default: [d.w, d.x, d.y, d.z],
       length: 4,
@@ -226,7 +237,7 @@ export function quatParam(options: {
   );
   return {
     default: d,
-    expects: `four numbers w,x,y,z separated by commas${options.nonZero ? ', not all zero' : ''}`,
+    expects: `four numbers w,x,y,z ${range(-QUAT_PART_LIMIT, QUAT_PART_LIMIT)} separated by commas${options.nonZero ? ', not all zero' : ''}`,
     parse(raw) {
       const v = list.parse(raw);
       if (!v) return undefined;

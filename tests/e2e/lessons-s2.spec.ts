@@ -150,6 +150,13 @@ test.describe('algebra lesson', () => {
     await expect(page.locator('.al-readout')).toContainText('no: qr ≠ rq');
     await page.waitForTimeout(200);
     expect(await page.evaluate(() => location.hash)).toBe(hash);
+    // A number too large for a link (and whose products would overflow) is refused at the field,
+    // with the range to use: nothing shows Infinity.
+    await field.fill('1e308 1e308 0 0');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(message).toContainText('between −1,000,000 and 1,000,000');
+    await expect(shown).toHaveText(before);
+    await expect(page.locator('.lesson-layout')).not.toContainText('Infinity');
     await field.fill('1 + 2i');
     await expect(field).not.toHaveAttribute('aria-invalid', 'true');
   });

@@ -10,6 +10,7 @@ import {
   listParam,
   numberParam,
   parseHash,
+  QUAT_PART_LIMIT,
   quatParam,
   readParams,
   URL_REST_MS,
@@ -123,6 +124,13 @@ describe('listParam, vec3Param and quatParam', () => {
     const q = quatParam({ default: { w: 1, x: 0, y: 0, z: 0 } });
     expect(q.parse('0.7071,0,0,0.7071')).toEqual({ w: 0.7071, x: 0, y: 0, z: 0.7071 });
     expect(q.format({ w: 1, x: 0, y: 0, z: 0 })).toBe('1,0,0,0');
+  });
+
+  it('refuses a part beyond the limit the quaternion field also keeps, and says what the limit is', () => {
+    const q = quatParam({ default: { w: 1, x: 0, y: 0, z: 0 } });
+    expect(q.parse(`${QUAT_PART_LIMIT},0,0,0`)).toEqual({ w: QUAT_PART_LIMIT, x: 0, y: 0, z: 0 });
+    expect(q.parse('2000000,0,0,0')).toBeUndefined();
+    expect(q.expects).toContain('from -1000000 to 1000000');
   });
 });
 
