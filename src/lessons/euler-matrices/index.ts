@@ -82,7 +82,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       ),
     );
     thetaSlider = createSlider({
-      label: 'θ for R_x, R_y, R_z',
+      label: 'θ, the angle of each one-axis matrix',
       min: -180,
       max: 180,
       step: 1,
