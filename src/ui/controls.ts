@@ -71,7 +71,8 @@ export function createSlider(options: SliderOptions): Slider {
   // Lessons set the slider back to the value it just reported: a rewrite of the same text would
   // still lay the row out again, on every step of a drag.
   const show = (value: number): void => {
-    const text = minus(format(value)) + unit;
+    const beyond = value < options.min || value > options.max ? ' (beyond the slider)' : '';
+    const text = minus(format(value)) + unit + beyond;
     if (output.textContent === text) return;
     setText(output, text);
     input.setAttribute('aria-valuetext', text);
@@ -79,7 +80,9 @@ export function createSlider(options: SliderOptions): Slider {
   const set = (value: number): void => {
     const raw = String(value);
     if (input.value !== raw) input.value = raw;
-    show(Number(input.value));
+    // The value itself, not the thumb's: a value typed elsewhere may lie past the slider's end,
+    // where the thumb stops, and between its steps.
+    show(Number.isFinite(value) ? value : Number(input.value));
   };
   set(options.value);
   input.addEventListener('input', () => {

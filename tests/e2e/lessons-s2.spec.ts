@@ -171,6 +171,14 @@ test.describe('algebra lesson', () => {
     await expect(def.locator('.eqp-math')).not.toHaveText(before);
     await expect(page.getByLabel('q', { exact: true })).toHaveValue('1 + 2i + 3j + 4.1k');
     await expect.poll(() => frames(page)).toBeGreaterThan(drawn);
+    // A value typed past the slider's end: the thumb stops there, the readout says the value.
+    await page.getByLabel('q', { exact: true }).fill('10 + 2i + 3j + 4k');
+    const a = page.locator('.control-slider:has(input[name="q-a"]) .control-value');
+    await expect(a).toHaveText('10.0 (beyond the slider)');
+    await expect(page.locator('input[name="q-a"]')).toHaveAttribute(
+      'aria-valuetext',
+      '10.0 (beyond the slider)',
+    );
   });
 
   test('q = 0 says there is no inverse and Thm 2.1.1 as printed fails (E3), with no NaN', async ({
