@@ -22,8 +22,10 @@ import {
   axisFromAngles,
   caseNote,
   caseVector,
+  measuredTurnDegrees,
   rotor,
   schema,
+  turnOf,
   wrapDegrees,
   type ProofCase,
   type ProofState,
@@ -142,7 +144,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     step: 1,
     value: Math.round(state.theta),
     name: 'theta',
-    format: (v) => `${formatPlain(v, 3)}° (rotation 2θ = ${formatPlain(wrapDegrees(2 * v), 3)}°)`,
+    format: (v) => `${formatPlain(v, 3)}° (rotation 2θ = ${formatPlain(turnOf(v), 3)}°)`,
     onInput: (theta) => set({ ...state, theta }, { keepSlider: 'theta' }),
   });
   let stopPlay: (() => void) | null = null;
@@ -319,7 +321,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     rows.turn.textContent =
       turn === null
         ? 'none: this q lies along u'
-        : `${formatPlain((turn * 180) / Math.PI)}° (2θ = ${formatPlain(wrapDegrees(2 * state.theta))}°)`;
+        : `${formatPlain(measuredTurnDegrees(turn, state.theta))}° (2θ = ${formatPlain(turnOf(state.theta))}°)`;
   };
 
   function set(next: ProofState, options: { keepSlider?: 'theta' | 'axis' | 'q' } = {}): void {

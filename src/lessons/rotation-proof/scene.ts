@@ -10,7 +10,15 @@ import type { Vec3 } from '../../math';
 import { createArrow } from '../../render/arrow';
 import { createLabel } from '../../render/axes';
 import type { Stage } from '../../render/stage';
-import { applyR, caseVector, decompose, rotor, type ProofState } from './state';
+import {
+  applyR,
+  caseVector,
+  decompose,
+  measuredTurnDegrees,
+  rotor,
+  turnOf,
+  type ProofState,
+} from './state';
 
 export const COLORS = {
   axis: '#CC79A7',
@@ -140,10 +148,12 @@ export function createProofScene(stage: Stage): ProofScene {
         parLabel.position.copy(pv).add(perp.clone().multiplyScalar(-0.18));
         perpLabel.position.copy(pv).add(perp.clone().multiplyScalar(0.55));
       }
-      // In case 1 the image is the vector itself: label both at one tip.
-      qLabel.element.textContent = along ? 'q = u' : 'q';
+      // In case 1, and after a whole turn (θ = 0° or 180°), the image is the vector itself: one
+      // label at the shared tip, not two drawn over each other.
+      const same = along || iv.distanceTo(qv) < 1e-6 * Math.max(1, qv.length());
+      qLabel.element.textContent = along ? 'q = u' : same ? 'q = Rq' : 'q';
       imageLabel.element.textContent = along ? 'Rq = q' : 'Rq';
-      if (along) imageLabel.visible = false;
+      if (same) imageLabel.visible = false;
 
       const radius = perp.length();
       const hasCircle = radius > 1e-6 && !along;
@@ -187,14 +197,14 @@ export function createProofScene(stage: Stage): ProofScene {
             .add(pv);
           angleLabel.position.copy(mid);
           angleLabel.visible = true;
-          angleLabel.element.textContent = `2θ = ${Math.round((turn * 180) / Math.PI)}°`;
+          angleLabel.element.textContent = `2θ = ${Math.round(measuredTurnDegrees(turn, state.theta))}°`;
         }
       }
 
       stage.describe(
         along
           ? 'Case 1: the axis u (purple) and q = u along it; R leaves u where it is.'
-          : `The axis u (purple), the vector q (orange) and its image Rq (green), turned by 2θ = ${Math.round((((2 * state.theta) % 360) + 360) % 360)}° about u.`,
+          : `The axis u (purple), the vector q (orange) and its image Rq (green), turned by 2θ = ${Math.round(turnOf(state.theta))}° about u.`,
       );
       stage.requestRender();
     },

@@ -41,6 +41,25 @@ export function wrapDegrees(deg: number): number {
   return w === 360 ? 0 : w;
 }
 
+/**
+ * The turn R makes, 2θ, in degrees in [0, 360]: wrapped like any angle, except that a whole
+ * turn stays 360°. At θ = 180° the vector goes all the way round, as the prose says; "0°" would
+ * read as no turn at all.
+ */
+export function turnOf(thetaDeg: number): number {
+  const w = wrapDegrees(2 * thetaDeg);
+  return w === 0 && wrapDegrees(thetaDeg) !== 0 ? 360 : w;
+}
+
+/**
+ * A turn measured from the vectors, in degrees, shown the way `turnOf` shows 2θ: a measurement a
+ * rounding error from a whole turn (0° or 360°) takes the value 2θ says.
+ */
+export function measuredTurnDegrees(turnRad: number, thetaDeg: number): number {
+  const deg = (turnRad * 180) / Math.PI;
+  return Math.min(deg, 360 - deg) < 1e-6 ? (turnOf(thetaDeg) === 360 ? 360 : 0) : deg;
+}
+
 /** θ in degrees: any number from −360 to 360 in the URL, shown and kept in [0, 360). */
 const thetaParam: ParamSpec<number> = {
   default: 30,

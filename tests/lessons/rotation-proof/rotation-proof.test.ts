@@ -9,8 +9,10 @@ import {
   caseNote,
   caseVector,
   decompose,
+  measuredTurnDegrees,
   rotor,
   schema,
+  turnOf,
   wrapDegrees,
   type ProofState,
 } from '../../../src/lessons/rotation-proof/state';
@@ -129,6 +131,21 @@ describe('rotation-proof panels', () => {
       expect((turn! * 180) / Math.PI).toBeCloseTo(wrapDegrees(2 * theta), 9);
     }
     expect(measuredTurn(state({ case: '1' }))).toBeNull();
+  });
+
+  it('calls the turn at θ = 180° a whole turn, 360°, in the slider, the readout and the label', () => {
+    expect(turnOf(180)).toBe(360);
+    expect(turnOf(0)).toBe(0);
+    expect(turnOf(100)).toBe(200);
+    expect(turnOf(270)).toBe(180);
+    // Measured from the vectors, a whole turn comes out a rounding error from 0 or from 2π.
+    const turn = measuredTurn(state({ theta: 180 }));
+    expect(turn).not.toBeNull();
+    expect(measuredTurnDegrees(turn!, 180)).toBe(360);
+    expect(measuredTurnDegrees(2 * Math.PI - 1e-12, 180)).toBe(360);
+    expect(measuredTurnDegrees(1e-12, 180)).toBe(360);
+    expect(measuredTurnDegrees(1e-12, 0)).toBe(0);
+    expect(measuredTurnDegrees(Math.PI / 2, 45)).toBeCloseTo(90, 12);
   });
 
   it('shows the case 2 typo “R u = r q r*” failing and the corrected R q holding', () => {
