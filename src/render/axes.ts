@@ -28,9 +28,21 @@ export interface AxesOptions {
   readonly length?: number;
 }
 
+/** Length of each positive half-axis unless a stage says otherwise, world units. */
+const DEFAULT_AXIS_LENGTH = 1.5;
+/** How far past its arrow's tip an axis's label sits, world units. */
+const AXIS_LABEL_PUSH = 0.16;
+
+/** Where the stage's i, j and k labels sit (the default axes of `createAxes`). */
+export const AXIS_LABEL_POSITIONS: readonly THREE.Vector3[] = [
+  new THREE.Vector3(DEFAULT_AXIS_LENGTH + AXIS_LABEL_PUSH, 0, 0),
+  new THREE.Vector3(0, DEFAULT_AXIS_LENGTH + AXIS_LABEL_PUSH, 0),
+  new THREE.Vector3(0, 0, DEFAULT_AXIS_LENGTH + AXIS_LABEL_PUSH),
+];
+
 /** The i, j, k axes: arrows along the positive halves, faint lines along the negative halves, labels. */
 export function createAxes(options: AxesOptions = {}): THREE.Group {
-  const length = options.length ?? 1.5;
+  const length = options.length ?? DEFAULT_AXIS_LENGTH;
   const group = new THREE.Group();
   group.name = 'axes';
   const dirs = {
@@ -53,7 +65,7 @@ export function createAxes(options: AxesOptions = {}): THREE.Group {
       new THREE.LineBasicMaterial({ color, transparent: true, opacity: 0.35 }),
     );
     group.add(line);
-    const tip = d.clone().multiplyScalar(length + 0.16);
+    const tip = d.clone().multiplyScalar(length + AXIS_LABEL_PUSH);
     group.add(
       createLabel(name, [tip.x, tip.y, tip.z], { color, className: `axis-label axis-${name}` }),
     );

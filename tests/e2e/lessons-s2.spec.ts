@@ -11,7 +11,29 @@ const frames = async (page: Page): Promise<number> =>
 
 const panel = (page: Page, id: string) => page.locator(`.lesson-text figure.eqp[data-eq="${id}"]`);
 
+type Box = { x: number; y: number; width: number; height: number };
+
 test.describe('cross-product lesson', () => {
+  test('with q = i and r = j, no vector’s label covers an axis’s label', async ({ page }) => {
+    await openLesson(page, 'cross-product');
+    await page.getByRole('button', { name: 'q = i, r = j' }).click();
+    const box = (selector: string) =>
+      page.locator(`.lesson-figure ${selector}`).first().boundingBox();
+    await expect(page.locator('.lesson-figure .cp-label').first()).toBeVisible();
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('q=1,0,0');
+    const labels = await page.locator('.lesson-figure .cp-label:not(.cp-angle)').all();
+    expect(labels).toHaveLength(3);
+    const overlap = (a: Box, b: Box) =>
+      a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+    for (const axis of ['i', 'j', 'k']) {
+      const a = (await box(`.axis-${axis}`))!;
+      for (const label of labels) {
+        const b = (await label.boundingBox())!;
+        expect(overlap(a, b), `${await label.textContent()} over ${axis}`).toBe(false);
+      }
+    }
+  });
+
   test('a slider changes the scene, the Eq 3 numbers and the URL', async ({ page }) => {
     await openLesson(page, 'cross-product');
     const eq3 = panel(page, 'eq3');

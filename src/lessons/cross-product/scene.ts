@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import { cross, length } from '../../math';
 import type { Vec3 } from '../../math';
 import { createArrow } from '../../render/arrow';
-import { createLabel } from '../../render/axes';
+import { AXIS_LABEL_POSITIONS, createLabel } from '../../render/axes';
 import type { Stage } from '../../render/stage';
 import { geometry, type CrossState } from './state';
 
@@ -119,7 +119,12 @@ export function createCrossScene(stage: Stage): CrossScene {
   const tip = (label: THREE.Object3D, v: THREE.Vector3, push = 0.16): void => {
     const l = v.length();
     label.visible = l > 1e-9;
-    if (l > 1e-9) label.position.copy(v).multiplyScalar((l + push) / l);
+    if (l <= 1e-9) return;
+    label.position.copy(v).multiplyScalar((l + push) / l);
+    // A vector along an axis, as long as it is drawn (q = i, r = j), would put its label on the
+    // axis's. Past it would leave the view: label the arrow's shaft instead.
+    if (AXIS_LABEL_POSITIONS.some((a) => a.distanceTo(label.position) < 0.3))
+      label.position.copy(v).multiplyScalar(0.62);
   };
 
   const q = new THREE.Vector3();
