@@ -83,6 +83,18 @@ for (const [index, lesson] of LESSONS.entries()) {
       expect(figure, 'the scene is on screen').not.toBeNull();
       expect(figure!.y).toBeLessThan(844);
       await page.locator('.stage-reset').tap();
+      // A control reached from further down the page scrolls into view below the sticky figure,
+      // label and all, not under it.
+      const control = page.locator('.lesson-controls .control:visible').last();
+      await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+      await control.locator('input, select').first().focus();
+      await expect
+        .poll(async () => {
+          const label = await control.locator('.control-label').first().boundingBox();
+          const scene = await page.locator('.lesson-figure').boundingBox();
+          return label && scene ? Math.round(label.y - (scene.y + scene.height)) : -1;
+        })
+        .toBeGreaterThanOrEqual(0);
       expect(errors).toEqual([]);
       await context.close();
     });
