@@ -121,9 +121,9 @@ export function createCrossScene(stage: Stage): CrossScene {
     label.visible = l > 1e-9;
     if (l <= 1e-9) return;
     label.position.copy(v).multiplyScalar((l + push) / l);
-    // A vector along an axis, as long as it is drawn (q = i, r = j), would put its label on the
+    // A vector near an axis, as long as it is drawn (q = i, r = j), would put its label on the
     // axis's. Past it would leave the view: label the arrow's shaft instead.
-    if (AXIS_LABEL_POSITIONS.some((a) => a.distanceTo(label.position) < 0.3))
+    if (AXIS_LABEL_POSITIONS.some((a) => a.distanceTo(label.position) < 0.5))
       label.position.copy(v).multiplyScalar(0.62);
   };
 
