@@ -80,10 +80,26 @@ export const PUNCT_CLASS = 'math-punct';
  * The TeX of a formula with its bound punctuation as text at either end. KaTeX breaks a formula
  * only after a top-level relation or operator, so the marks share a block with the maths next to
  * them, and the MathML that screen readers read has them too. `tex` is not braced: a group would
- * stop the formula breaking where it may.
+ * stop the formula breaking where it may. TeX with an infix command or a comment is returned
+ * without its marks (they would end up inside it), so its punctuation is left unbound.
  */
 export function punctuatedTex(part: MathPart): string {
-  const mark = (text: string): string =>
-    text ? `\\htmlClass{${PUNCT_CLASS}}{\\text{${text}}}` : '';
-  return `${mark(part.lead)}${part.tex}${mark(part.trail)}`;
+  // An infix command (`a \over b`) or a comment would take in a mark at the end.
+  if (UNBINDABLE.test(part.tex)) return part.tex;
+  // \mathopen and \mathclose, not plain symbols: a sign after "(" stays unary, with no line
+  // break after it, and "(\cos" gets no thin space.
+  const mark = (kind: 'open' | 'close', text: string): string =>
+    text ? `\\math${kind}{\\htmlClass{${PUNCT_CLASS}}{\\text{${text}}}}` : '';
+  return `${mark('open', part.lead)}${part.tex}${mark('close', part.trail)}`;
+}
+
+const UNBINDABLE = /\\(?:over|atop|choose|above|brace|brack)(?![a-zA-Z])|(?<!\\)%/;
+
+/**
+ * The closing marks at the start of `text`, and the rest: for prose built from parts elsewhere
+ * (the errata page), whose marks after a formula go into it with `punctuatedTex`.
+ */
+export function leadingClosers(text: string): [marks: string, rest: string] {
+  const marks = CLOSING_AT_START.exec(text)?.[0] ?? '';
+  return [marks, text.slice(marks.length)];
 }

@@ -116,28 +116,36 @@ export async function horizontalOverflow(page: Page): Promise<number> {
 }
 
 /**
- * Line breaks in the reading column that tear punctuation from a formula: a line that starts
- * with a closing mark (".", ",", ")", "”"…) right after maths, or ends with an opening one ("(",
- * "“") right before maths. Each KaTeX block counts as one item, like a word. Every block of the
- * prose is laid out first, including those `content-visibility` has not reached yet.
+ * Line breaks that tear punctuation from a formula, in the blocks of prose under `scope`: a line
+ * that starts with a closing mark (".", ",", ")", "”"…) right after maths, or ends with an
+ * opening one ("(", "“") right before maths. Each KaTeX block counts as one item, like a word.
+ * Every block is laid out first, including those `content-visibility` has not reached yet.
+ * `formulas` counts the inline formulas looked at, so that a test can tell that it saw some.
  */
-export async function tornPunctuation(page: Page): Promise<string[]> {
+export async function tornPunctuation(
+  page: Page,
+  scope = '.lesson-text',
+): Promise<{ torn: string[]; formulas: number }> {
   await page.addStyleTag({
     content: '.lesson-text :is(p, li, .eqp) { content-visibility: visible !important; }',
   });
-  return page.evaluate(async () => {
+  return page.evaluate(async (scope) => {
     await document.fonts.ready;
     const CLOSING = /[.,;:!?)\]’”…]/;
     const OPENING = /[([‘“]/;
     type Item = { text: string; math: boolean; top: number; bottom: number };
     const torn: string[] = [];
-    for (const block of document.querySelectorAll('.lesson-text :is(p, li)')) {
+    const formulas = new Set<Element>();
+    for (const block of document.querySelectorAll(`${scope} :is(p, li, h2, h3)`)) {
+      if (block.closest('.eqp')) continue;
       const items: Item[] = [];
       const walk = (node: Node): void => {
         if (node instanceof Element) {
           if (node.matches('.katex-mathml, .katex-display, .eqp')) return;
           if (node.matches('.katex-base')) {
             const r = node.getBoundingClientRect();
+            const formula = node.closest('.katex');
+            if (formula) formulas.add(formula);
             if (r.width > 0)
               items.push({
                 text: node.textContent ?? '',
@@ -172,8 +180,8 @@ export async function tornPunctuation(page: Page): Promise<string[]> {
           torn.push(`“${before.text}” ends a line before maths in “${where}”`);
       }
     }
-    return torn;
-  });
+    return { torn, formulas: formulas.size };
+  }, scope);
 }
 
 /** The hash once the lesson's (coalesced) state writes have landed and it stops changing. */

@@ -105,7 +105,9 @@ for (const [index, lesson] of LESSONS.entries()) {
       for (const width of [1280, 390]) {
         await page.setViewportSize({ width, height: 844 });
         await openLesson(page, lesson.id);
-        expect(await tornPunctuation(page), `at ${width} px`).toEqual([]);
+        const { torn, formulas } = await tornPunctuation(page);
+        expect(formulas, 'inline formulas in the prose').toBeGreaterThan(10);
+        expect(torn, `at ${width} px`).toEqual([]);
       }
     });
 

@@ -3,6 +3,7 @@ import { renderTex } from '../../src/ui/katex';
 import {
   bindPunctuation,
   InlineTex,
+  leadingClosers,
   PUNCT_CLASS,
   punctuatedTex,
   splitMathText,
@@ -91,10 +92,28 @@ describe('a formula with its punctuation', () => {
     expect(punctuatedTex(math('x + y'))).toBe('x + y');
   });
 
-  it('puts bound marks at either end as text, outside any group', () => {
+  it('puts bound marks at either end as opening and closing text, outside any group', () => {
     expect(punctuatedTex(math('x + y', '(', ').'))).toBe(
-      `\\htmlClass{${PUNCT_CLASS}}{\\text{(}}x + y\\htmlClass{${PUNCT_CLASS}}{\\text{).}}`,
+      `\\mathopen{\\htmlClass{${PUNCT_CLASS}}{\\text{(}}}x + y\\mathclose{\\htmlClass{${PUNCT_CLASS}}{\\text{).}}}`,
     );
+  });
+
+  it('keeps a sign after a bound bracket unary: one block, no binary minus to break after', () => {
+    const html = renderTex(punctuatedTex(math('-1', '(', ').')), { inline: true });
+    expect(html.split('class="katex-base"')).toHaveLength(2);
+    expect(html).not.toContain('mbin');
+  });
+
+  it('leaves the marks off TeX with an infix command or a comment, which would take them in', () => {
+    expect(punctuatedTex(math('a \\over b', '', '.'))).toBe('a \\over b');
+    expect(punctuatedTex(math('x % note', '', ','))).toBe('x % note');
+    expect(punctuatedTex(math('50\\% + x', '', ','))).toContain(PUNCT_CLASS);
+    expect(punctuatedTex(math('\\overline{x}', '', ','))).toContain(PUNCT_CLASS);
+  });
+
+  it('splits the closing marks off the start of a text', () => {
+    expect(leadingClosers(', not of the keys')).toEqual([',', ' not of the keys']);
+    expect(leadingClosers('no marks')).toEqual(['', 'no marks']);
   });
 
   it('renders without error, with the mark inside the last block KaTeX draws', () => {
