@@ -5,7 +5,6 @@
  */
 import { quatPlain as quatText } from '../equations';
 import { parseQuaternion, type Quat } from '../math';
-import { QUAT_PART_LIMIT } from './url-state';
 import './quat-field.css';
 
 export interface QuatFieldOptions {
@@ -19,6 +18,11 @@ export interface QuatFieldOptions {
   readonly hint?: string;
   /** Decimal places used when the field shows a value set from elsewhere (default 4). */
   readonly digits?: number;
+  /**
+   * The largest part accepted, e.g. the limit its lesson's link keeps (url-state's
+   * QUAT_PART_LIMIT). Default: none, for a lesson that normalises what is typed.
+   */
+  readonly maxPart?: number;
 }
 
 export interface QuatField {
@@ -34,7 +38,6 @@ export interface QuatField {
 }
 
 let serial = 0;
-const LIMIT_TEXT = QUAT_PART_LIMIT.toLocaleString('en');
 
 export function createQuatField(options: QuatFieldOptions): QuatField {
   serial += 1;
@@ -95,9 +98,11 @@ export function createQuatField(options: QuatFieldOptions): QuatField {
       return;
     }
     const { w, x, y, z } = parsed.value;
-    if (Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z)) > QUAT_PART_LIMIT) {
+    const max = options.maxPart;
+    if (max !== undefined && Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z)) > max) {
+      const limit = max.toLocaleString('en');
       showError(
-        `Keep each part between −${LIMIT_TEXT} and ${LIMIT_TEXT}, so that a link can hold it. Still using ${quatText(value, digits)}.`,
+        `Keep each part between −${limit} and ${limit}, so that a link can hold it. Still using ${quatText(value, digits)}.`,
       );
       return;
     }

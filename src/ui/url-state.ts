@@ -211,8 +211,9 @@ export function vec3Param(options: {
 }
 
 /**
- * The largest part of a quaternion a link carries. A quaternion field accepts no more, so that
- * every value typed can be shared and reloaded, and products stay far from overflow.
+ * The largest part of a quaternion a link carries. A lesson's quaternion fields that write to the
+ * link accept no more (`maxPart`), so that a link to what was typed loads again (to the link's
+ * decimals), and products stay far from overflow.
  */
 export const QUAT_PART_LIMIT = 1e6;
 

@@ -26,6 +26,7 @@ import {
   tableView,
 } from './equations';
 import { para, section, tex } from '../../ui/prose-html';
+import { QUAT_PART_LIMIT } from '../../ui/url-state';
 import { COLORS, createAlgebraScene } from './scene';
 import {
   PRESETS,
@@ -230,16 +231,19 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     q: createQuatField({
       label: 'q',
       value: state.q,
+      maxPart: QUAT_PART_LIMIT,
       onChange: (q) => set({ ...state, q }, 'q'),
     }),
     r: createQuatField({
       label: 'r',
       value: state.r,
+      maxPart: QUAT_PART_LIMIT,
       onChange: (r) => set({ ...state, r }, 'r'),
     }),
     s: createQuatField({
       label: 's (for Thm 2.1.1)',
       value: state.s,
+      maxPart: QUAT_PART_LIMIT,
       onChange: (s) => set({ ...state, s }, 's'),
     }),
   };
