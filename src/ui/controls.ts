@@ -70,9 +70,9 @@ export function createSlider(options: SliderOptions): Slider {
 
   // Lessons set the slider back to the value it just reported: a rewrite of the same text would
   // still lay the row out again, on every step of a drag.
+  const outside = (value: number): boolean => value < options.min || value > options.max;
   const show = (value: number): void => {
-    const beyond = value < options.min || value > options.max ? ' (beyond the slider)' : '';
-    const text = minus(format(value)) + unit + beyond;
+    const text = minus(format(value)) + unit + (outside(value) ? ' (beyond the slider)' : '');
     if (output.textContent === text) return;
     setText(output, text);
     input.setAttribute('aria-valuetext', text);
@@ -80,9 +80,9 @@ export function createSlider(options: SliderOptions): Slider {
   const set = (value: number): void => {
     const raw = String(value);
     if (input.value !== raw) input.value = raw;
-    // The value itself, not the thumb's: a value typed elsewhere may lie past the slider's end,
-    // where the thumb stops, and between its steps.
-    show(Number.isFinite(value) ? value : Number(input.value));
+    // Past the slider's end, where the thumb stops, the value itself: a value typed elsewhere
+    // may lie there. Within, the thumb's value, as an input shows it.
+    show(Number.isFinite(value) && outside(value) ? value : Number(input.value));
   };
   set(options.value);
   input.addEventListener('input', () => {
