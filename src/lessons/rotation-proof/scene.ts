@@ -148,8 +148,8 @@ export function createProofScene(stage: Stage): ProofScene {
         parLabel.position.copy(pv).add(perp.clone().multiplyScalar(-0.18));
         perpLabel.position.copy(pv).add(perp.clone().multiplyScalar(0.55));
       }
-      // In case 1, and after a whole turn (θ = 0° or 180°), the image is the vector itself: one
-      // label at the shared tip, not two drawn over each other.
+      // In case 1, with no turn (θ = 0°) and after a whole one (θ = 180°), the image is the
+      // vector itself: one label at the shared tip, not two drawn over each other.
       const same = along || iv.distanceTo(qv) < 1e-6 * Math.max(1, qv.length());
       qLabel.element.textContent = along ? 'q = u' : same ? 'q = Rq' : 'q';
       imageLabel.element.textContent = along ? 'Rq = q' : 'Rq';

@@ -57,7 +57,7 @@ export function turnOf(thetaDeg: number): number {
  */
 export function measuredTurnDegrees(turnRad: number, thetaDeg: number): number {
   const deg = (turnRad * 180) / Math.PI;
-  return Math.min(deg, 360 - deg) < 1e-6 ? (turnOf(thetaDeg) === 360 ? 360 : 0) : deg;
+  return Math.min(deg, 360 - deg) < 1e-6 ? (turnOf(thetaDeg) > 180 ? 360 : 0) : deg;
 }
 
 /** θ in degrees: any number from −360 to 360 in the URL, shown and kept in [0, 360). */

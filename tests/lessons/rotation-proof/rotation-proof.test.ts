@@ -133,7 +133,7 @@ describe('rotation-proof panels', () => {
     expect(measuredTurn(state({ case: '1' }))).toBeNull();
   });
 
-  it('calls the turn at θ = 180° a whole turn, 360°, in the slider, the readout and the label', () => {
+  it('calls the turn at θ = 180° a whole turn, 360°, measured or from θ', () => {
     expect(turnOf(180)).toBe(360);
     expect(turnOf(0)).toBe(0);
     expect(turnOf(100)).toBe(200);
@@ -145,6 +145,7 @@ describe('rotation-proof panels', () => {
     expect(measuredTurnDegrees(2 * Math.PI - 1e-12, 180)).toBe(360);
     expect(measuredTurnDegrees(1e-12, 180)).toBe(360);
     expect(measuredTurnDegrees(1e-12, 0)).toBe(0);
+    expect(measuredTurnDegrees(1e-12, 179.99999999)).toBe(360);
     expect(measuredTurnDegrees(Math.PI / 2, 45)).toBeCloseTo(90, 12);
   });
 
