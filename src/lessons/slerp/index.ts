@@ -407,7 +407,9 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
         live('euler-swept'),
         ' along the way, where the shortest arc turns ',
         live('slerp-swept'),
-        ' (the chart shows the angle from q₀ at each moment, not the sum of turns).',
+        ' (the chart shows the angle from ',
+        m('q_0'),
+        ' at each moment, not the sum of turns).',
       ),
       el(
         'li',
