@@ -21,17 +21,24 @@ test.describe('cross-product lesson', () => {
       page.locator(`.lesson-figure ${selector}`).first().boundingBox();
     await expect(page.locator('.lesson-figure .cp-label').first()).toBeVisible();
     await expect.poll(() => page.evaluate(() => location.hash)).toContain('q=1,0,0');
-    const labels = await page.locator('.lesson-figure .cp-label:not(.cp-angle)').all();
-    expect(labels).toHaveLength(3);
+    const labels = page.locator('.lesson-figure .cp-label:not(.cp-angle)');
+    await expect(labels).toHaveCount(3);
     const overlap = (a: Box, b: Box) =>
       a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
-    for (const axis of ['i', 'j', 'k']) {
-      const a = (await box(`.axis-${axis}`))!;
-      for (const label of labels) {
-        const b = (await label.boundingBox())!;
-        expect(overlap(a, b), `${await label.textContent()} over ${axis}`).toBe(false);
-      }
-    }
+    // Polled: the labels move with the frame that draws the preset, which may come after the URL.
+    await expect
+      .poll(async () => {
+        const covered: string[] = [];
+        for (const axis of ['i', 'j', 'k']) {
+          const a = (await box(`.axis-${axis}`))!;
+          for (const label of await labels.all()) {
+            const b = (await label.boundingBox())!;
+            if (overlap(a, b)) covered.push(`${await label.textContent()} over ${axis}`);
+          }
+        }
+        return covered;
+      })
+      .toEqual([]);
   });
 
   test('a slider changes the scene, the Eq 3 numbers and the URL', async ({ page }) => {
