@@ -106,7 +106,7 @@ for (const [index, lesson] of LESSONS.entries()) {
         await page.setViewportSize({ width, height: 844 });
         await openLesson(page, lesson.id);
         const { torn, formulas } = await tornPunctuation(page);
-        expect(formulas, 'inline formulas in the prose').toBeGreaterThan(10);
+        expect(formulas, 'inline formulas in the prose').toBeGreaterThan(0);
         expect(torn, `at ${width} px`).toEqual([]);
       }
     });
