@@ -7,7 +7,7 @@
 import { ERRATA, deepLink, type ErratumEntry, type ErratumKind } from '../equations';
 import { lessons } from '../lessons/registry';
 import { renderTex } from '../ui/katex';
-import { leadingClosers, punctuatedTex } from '../ui/math-text';
+import { bindPunctuation, InlineTex, punctuatedTex } from '../ui/math-text';
 import { parseHash } from '../ui/url-state';
 import { el } from './dom';
 import './errata-page.css';
@@ -90,26 +90,20 @@ function math(tex: string): HTMLElement {
   // Prose with inline mathematics: reads as a sentence and wraps on narrow screens. Closing marks
   // right after a formula go into it, so that no line starts with them (ui/math-text.ts).
   const line = el('p', { className: 'errata-prose' });
-  const texts = parts.map((part) => (part.prose ? part.text.trim() : part.text));
-  parts.forEach((part, n) => {
-    const text = texts[n] ?? '';
-    if (part.prose) {
+  const children = bindPunctuation<never>(
+    parts.map((part) => (part.prose ? part.text.trim() : new InlineTex(part.text))),
+  );
+  children.forEach((child, n) => {
+    if (typeof child === 'string') {
+      const text = child.trim();
       if (text === '') return;
       if (n > 0 && !/^[,.;:)]/.test(text)) line.append(' ');
       line.append(text);
       return;
     }
-    let trail = '';
-    if (parts[n + 1]?.prose) {
-      const [marks, rest] = leadingClosers(texts[n + 1] ?? '');
-      trail = marks;
-      texts[n + 1] = rest.trim();
-    }
     if (n > 0) line.append(' ');
     const span = el('span');
-    span.innerHTML = renderTex(punctuatedTex({ kind: 'math', tex: text, lead: '', trail }), {
-      inline: true,
-    });
+    span.innerHTML = renderTex(punctuatedTex(child), { inline: true });
     line.append(span);
   });
   box.append(line);

@@ -26,7 +26,6 @@ export type MathPart = Extract<MathTextPart, { kind: 'math' }>;
 // kind, nor start with the second. A dash or a space between them and the maths may still break.
 const OPENING = '(\\[‘“';
 const CLOSING = '.,;:!?)\\]’”…';
-const MATH = new RegExp(`([${OPENING}]*)\\$([^$]+)\\$([${CLOSING}]*)`, 'g');
 const OPENING_AT_END = new RegExp(`[${OPENING}]+$`);
 const CLOSING_AT_START = new RegExp(`^[${CLOSING}]+`);
 
@@ -37,21 +36,20 @@ export class InlineTex {
 
 /** The parts of `text` in order. An unmatched `$` stays in the text. */
 export function splitMathText(text: string): MathTextPart[] {
-  const parts: MathTextPart[] = [];
-  let at = 0;
-  for (const match of text.matchAll(MATH)) {
-    const index = match.index;
-    if (index > at) parts.push({ kind: 'text', text: text.slice(at, index) });
-    parts.push({ kind: 'math', lead: match[1]!, tex: match[2]!, trail: match[3]! });
-    at = index + match[0].length;
-  }
-  if (at < text.length) parts.push({ kind: 'text', text: text.slice(at) });
-  return parts;
+  const pieces = text.split('$');
+  // An odd number of `$`: the last has no partner, and it and what follows it are text.
+  if (pieces.length % 2 === 0) pieces.splice(-2, 2, `${pieces.at(-2)}$${pieces.at(-1)}`);
+  const children = pieces.map((piece, i) =>
+    i % 2 === 0 ? piece : piece ? new InlineTex(piece) : '$$',
+  );
+  return bindPunctuation<never>(children).map((part) =>
+    typeof part === 'string' ? { kind: 'text', text: part } : part,
+  );
 }
 
 /**
  * A paragraph's children with each `InlineTex` as a math part, binding to it the punctuation that
- * touches it in the strings on either side, as `splitMathText` does within one string. Strings
+ * touches it in the strings on either side (`splitMathText` does this within one string). Strings
  * left empty are dropped; other children pass through.
  */
 export function bindPunctuation<T>(
@@ -65,9 +63,9 @@ export function bindPunctuation<T>(
     const before = out[i - 1];
     const after = out[i + 1];
     const lead = typeof before === 'string' ? (OPENING_AT_END.exec(before)?.[0] ?? '') : '';
-    const trail = typeof after === 'string' ? (CLOSING_AT_START.exec(after)?.[0] ?? '') : '';
     if (typeof before === 'string' && lead) out[i - 1] = before.slice(0, -lead.length);
-    if (typeof after === 'string' && trail) out[i + 1] = after.slice(trail.length);
+    let trail = '';
+    if (typeof after === 'string') [trail, out[i + 1]] = leadingClosers(after);
     out[i] = { kind: 'math', tex: child.tex, lead, trail };
   });
   return out.filter((child) => child !== '');
@@ -95,10 +93,7 @@ export function punctuatedTex(part: MathPart): string {
 
 const UNBINDABLE = /\\(?:over|atop|choose|above|brace|brack)(?![a-zA-Z])|(?<!\\)%/;
 
-/**
- * The closing marks at the start of `text`, and the rest: for prose built from parts elsewhere
- * (the errata page), whose marks after a formula go into it with `punctuatedTex`.
- */
+/** The closing marks at the start of `text`, and the rest. */
 export function leadingClosers(text: string): [marks: string, rest: string] {
   const marks = CLOSING_AT_START.exec(text)?.[0] ?? '';
   return [marks, text.slice(marks.length)];
