@@ -117,6 +117,28 @@ test.describe('slerp lesson', () => {
     await expect(page.getByTestId('slerp-arc-status')).toContainText('110°');
   });
 
+  test('a key axis that is not three numbers says which part is wrong and keeps the key', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp', { query: 'q1=0,1,0,0' });
+    await page.locator('.slerp-keys summary').click();
+    const axis = page.getByLabel('q₁ axis');
+    await axis.fill('abc');
+    const error = page.locator('.control-axis .control-error:visible');
+    await expect(error).toHaveText(
+      '“abc” is not a number. Use digits, a point and a minus sign, like −0.5. Still using 1, 0, 0.',
+    );
+    await expect(axis).toHaveAttribute('aria-invalid', 'true');
+    // Typing on keeps the text and its message, even as the lesson redraws around it.
+    await setRange(page, 'slerp-t', 0.7);
+    await expect(axis).toHaveValue('abc');
+    await expect(error).toBeVisible();
+    expect(new URLSearchParams((await settledHash(page)).split('?')[1]).get('q1')).toBe('0,1,0,0');
+    await axis.fill('0, 0, 1');
+    await expect(error).toHaveCount(0);
+    await expect(axis).not.toHaveAttribute('aria-invalid', 'true');
+  });
+
   test('near-equal and opposite keys show no NaN anywhere and explain the stable form', async ({
     page,
   }) => {

@@ -16,7 +16,7 @@ import { mountEquationPanels, type EquationPanels } from '../../ui/equation-pane
 import { renderTex } from '../../ui/katex';
 import { checkLine } from '../../ui/panel-model';
 import type { LessonContext, MountedLesson } from '../types';
-import { createAxisField } from './axis-field';
+import { createAxisField } from '../../ui/axis-field';
 import {
   axisAnglePanels,
   axisPanels,

@@ -4,25 +4,10 @@
  * angle-against-t chart, Eq 5 and Eq 6 live, the long arc and its fix, and the paper's MATLAB
  * listing replayed number for number. One state; every view is redrawn from it by `render()`.
  */
-import {
-  determinant,
-  fromAxisAngle,
-  negate,
-  norm,
-  normalize,
-  toMatrix,
-  toPolar,
-  vec3,
-} from '../../math';
+import { determinant, fromAxisAngle, negate, norm, normalize, toMatrix, toPolar } from '../../math';
 import type { Quat, Vec3 } from '../../math';
-import {
-  createButton,
-  createSelect,
-  createSlider,
-  createToggle,
-  minus,
-  uniqueId,
-} from '../../ui/controls';
+import { createButton, createSelect, createSlider, createToggle, minus } from '../../ui/controls';
+import { createAxisField } from '../../ui/axis-field';
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { bindPunctuation, InlineTex } from '../../ui/math-text';
 import { inlineMath } from '../../ui/prose';
@@ -91,63 +76,6 @@ function live(name: string): HTMLElement {
 const fmt = (x: number, digits = 3): string =>
   minus(Math.abs(x) < 0.5 * 10 ** -digits ? (0).toFixed(digits) : x.toFixed(digits));
 const fmtDeg = (x: number, digits = 0): string => `${fmt(x, digits)}°`;
-
-/** An axis typed as "x, y, z": a field with its error under it (keeps the last valid axis). */
-function createAxisField(label: string, value: Vec3, onChange: (axis: Vec3) => void) {
-  const id = uniqueId('axis');
-  const element = el('div', 'control control-axis');
-  const lab = el('label', 'control-label', label);
-  lab.htmlFor = id;
-  const input = el('input', 'control-input');
-  input.id = id;
-  input.type = 'text';
-  input.autocomplete = 'off';
-  input.spellcheck = false;
-  const error = el('p', 'control-error');
-  error.id = `${id}-error`;
-  error.hidden = true;
-  error.setAttribute('role', 'alert');
-  element.append(lab, input, error);
-  let current = value;
-  const show = (v: Vec3) =>
-    `${fmt(v.x, 3)}, ${fmt(v.y, 3)}, ${fmt(v.z, 3)}`.replace(/\u2212/g, '-');
-  input.value = show(value);
-  input.addEventListener('input', () => {
-    const parts = input.value
-      .replace(/[()[\]]/g, '')
-      .replace(/\u2212/g, '-')
-      .split(/[\s,]+/)
-      .filter(Boolean);
-    const nums = parts.map(Number);
-    let message: string | null = null;
-    if (parts.length !== 3 || !nums.every(Number.isFinite))
-      message = 'Type three numbers x, y, z, such as 0, 1, 0.';
-    else if (nums.every((n) => n === 0))
-      message = 'The axis needs a direction: (0, 0, 0) has none. Type e.g. 0, 0, 1.';
-    if (message) {
-      error.textContent = `${message} Still using (${show(current)}).`;
-      error.hidden = false;
-      input.setAttribute('aria-invalid', 'true');
-      input.setAttribute('aria-describedby', error.id);
-      return;
-    }
-    error.hidden = true;
-    input.removeAttribute('aria-invalid');
-    input.removeAttribute('aria-describedby');
-    current = vec3(nums[0]!, nums[1]!, nums[2]!);
-    onChange(current);
-  });
-  return {
-    element,
-    input,
-    set(v: Vec3) {
-      current = v;
-      if (document.activeElement !== input) input.value = show(v);
-      error.hidden = true;
-      input.removeAttribute('aria-invalid');
-    },
-  };
-}
 
 /** The rotation angle (0°–360°, sign of w kept) and axis of a unit key, from its polar form. */
 function keyAxisAngle(q: Quat): { axis: Vec3; angleDeg: number } {
@@ -297,9 +225,13 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       format: (v) => `${v.toFixed(0)}`,
       onInput: (deg) => update({ [key]: fromAxisAngle(axis, deg * DEG) } as Partial<SlerpState>),
     });
-    const axisField = createAxisField(`${name} axis`, axis, (a) => {
-      axis = a;
-      update({ [key]: fromAxisAngle(axis, angle.value * DEG) } as Partial<SlerpState>);
+    const axisField = createAxisField({
+      label: `${name} axis`,
+      value: axis,
+      onChange: (a) => {
+        axis = a;
+        update({ [key]: fromAxisAngle(axis, angle.value * DEG) } as Partial<SlerpState>);
+      },
     });
     const field: QuatField = createQuatField({
       label: `${name} as a quaternion`,
@@ -325,7 +257,8 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
         // Keep the typed axis while the student drags the angle (the polar axis flips at 0°).
         if (cur.angleDeg > 1e-9 && cur.angleDeg < 360 - 1e-9) axis = cur.axis;
         angle.set(Math.round(cur.angleDeg));
-        axisField.set(axis);
+        // The field being typed in keeps its text (and its message, if the text is not an axis).
+        if (document.activeElement !== axisField.input) axisField.set(axis);
         if (document.activeElement !== field.input) field.set(q);
       },
       dispose: () => field.dispose(),

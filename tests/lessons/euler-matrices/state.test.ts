@@ -1,6 +1,5 @@
 import { describe, expect, it } from 'vitest';
 import { fromEuler, negate, toMatrix } from '../../../src/math';
-import { parseAxis } from '../../../src/lessons/euler-matrices/axis-field';
 import {
   appliedOf,
   radiansText,
@@ -64,26 +63,5 @@ describe('the euler-matrices URL state', () => {
   it('shows radians with a proper minus sign', () => {
     expect(radiansText(-30)).toBe('\u22120.524 rad');
     expect(radiansText(0)).toBe('0.000 rad');
-  });
-});
-
-describe('the axis field', () => {
-  it('accepts commas, spaces and brackets', () => {
-    expect(parseAxis('0, 0, 1')).toEqual({ ok: true, value: { x: 0, y: 0, z: 1 } });
-    expect(parseAxis('(1 2 3)')).toEqual({ ok: true, value: { x: 1, y: 2, z: 3 } });
-    expect(parseAxis('\u22121, 0, 0')).toEqual({ ok: true, value: { x: -1, y: 0, z: 0 } });
-  });
-
-  it('names the fix for a zero vector, a wrong count and a non-number', () => {
-    const zero = parseAxis('0,0,0');
-    expect(zero.ok).toBe(false);
-    expect(!zero.ok && zero.error).toContain('no direction');
-    const two = parseAxis('1, 2');
-    expect(!two.ok && two.error).toContain('three components');
-    const word = parseAxis('1, a, 2');
-    expect(!word.ok && word.error).toContain('“a” is not a number');
-    // A lone word is not "one component": it is not a number.
-    const lone = parseAxis('abc');
-    expect(!lone.ok && lone.error).toContain('“abc” is not a number');
   });
 });

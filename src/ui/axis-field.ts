@@ -1,9 +1,12 @@
 /**
  * A labelled text field for an axis `x, y, z` (commas or spaces). Bad input shows a message under
  * the field (`aria-invalid`, `aria-describedby`) and keeps the last valid axis: the lesson never
- * sees NaN or the zero vector.
+ * sees NaN or the zero vector. Shared by the lessons that take an axis (§3's β, the slerp keys), so
+ * the same typo gets the same message everywhere.
  */
-import type { Vec3 } from '../../math';
+import type { Vec3 } from '../math';
+import { uniqueId } from './controls';
+import './quat-field.css';
 
 export interface AxisField {
   readonly element: HTMLElement;
@@ -11,8 +14,6 @@ export interface AxisField {
   readonly error: string | null;
   set(value: Vec3): void;
 }
-
-let serial = 0;
 
 /** Parses `0, 0, 1`, `0 0 1` or `(0, 0, 1)`; returns an axis or the message to show. */
 export function parseAxis(text: string): { ok: true; value: Vec3 } | { ok: false; error: string } {
@@ -64,8 +65,7 @@ export function createAxisField(options: {
   value: Vec3;
   onChange: (value: Vec3) => void;
 }): AxisField {
-  serial += 1;
-  const id = `axis-field-${serial}`;
+  const id = uniqueId('axis-field');
   const element = document.createElement('div');
   element.className = 'control control-axis';
   const label = document.createElement('label');
