@@ -18,6 +18,9 @@ const scope = self as unknown as WorkerScope;
 let canvas: OffscreenCanvas | null = null;
 let renderer: THREE.WebGLRenderer | null = null;
 let lost = false;
+/** Whether this context has drawn a frame yet (again false after the context is restored). */
+let shown = false;
+const pixel = new Uint8Array(4);
 const mirror = createMirrorReader();
 
 function start(message: Extract<ToRenderWorker, { type: 'start' }>): void {
@@ -33,6 +36,7 @@ function start(message: Extract<ToRenderWorker, { type: 'start' }>): void {
   });
   canvas.addEventListener('webglcontextrestored', () => {
     lost = false;
+    shown = false;
     scope.postMessage({ type: 'restored' });
   });
   renderer = new THREE.WebGLRenderer({ canvas, context: gl, antialias: message.antialias });
@@ -47,6 +51,7 @@ let linked = false;
 function render(): void {
   scheduled = false;
   let drawn = false;
+  let first = false;
   try {
     if (renderer && canvas && !lost) {
       const { width, height, pixelRatio } = size;
@@ -54,18 +59,33 @@ function render(): void {
       renderer.getSize(current);
       if (current.x !== width || current.y !== height) renderer.setSize(width, height, false);
       renderer.render(mirror.scene, mirror.camera);
+      if (!shown) {
+        // render() returns long before a context's first frame is drawn: the GPU process
+        // compiles its shaders then (200-550 ms in a software renderer), and finish() does not
+        // wait for that. Reading one pixel does. The page shows its labels on "drawn", so
+        // it must not come before the picture. Later frames do not wait.
+        const gl = renderer.getContext();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+        first = true;
+        shown = true;
+      }
       drawn = true;
     }
   } catch (error) {
     scope.postMessage({ type: 'error', message: String((error as Error)?.stack ?? error) });
   }
   // Always answer, so the stage sends its next frame even if this one could not be drawn.
-  scope.postMessage({
+  const answer: FromRenderWorker = {
     type: 'drawn',
     drawn,
     width: canvas?.width ?? 0,
     height: canvas?.height ?? 0,
-  });
+  };
+  // A frame reaches the compositor when this task ends: the first answer waits for the next
+  // animation frame, by when it has, so that the labels do not come before it on a busy machine.
+  if (first && scope.requestAnimationFrame)
+    scope.requestAnimationFrame(() => scope.postMessage(answer));
+  else scope.postMessage(answer);
 }
 
 let waiting: Extract<ToRenderWorker, { type: 'frame' }>[] = [];

@@ -108,6 +108,34 @@ export async function distinctColours(page: Page, selector: string): Promise<num
   }, png.toString('base64'));
 }
 
+/**
+ * The number of strongly coloured pixels in a PNG (max − min channel over 60), decoded in the
+ * page. The scenes' axes and objects are saturated; the figure's background, its grey buttons and
+ * a blank canvas are not.
+ */
+export async function saturatedPixels(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (base64) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${base64}`;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const ctx = canvas.getContext('2d');
+    if (!ctx) throw new Error('no 2D context');
+    ctx.drawImage(image, 0, 0);
+    const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const r = data[i] ?? 0;
+      const g = data[i + 1] ?? 0;
+      const b = data[i + 2] ?? 0;
+      if (Math.max(r, g, b) - Math.min(r, g, b) > 60) count += 1;
+    }
+    return count;
+  }, png.toString('base64'));
+}
+
 /** True when the document is wider than the viewport (horizontal scrolling). */
 export async function horizontalOverflow(page: Page): Promise<number> {
   return page.evaluate(

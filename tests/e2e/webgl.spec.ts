@@ -1,5 +1,5 @@
 /** The stage: render on demand, context loss, the pixel-ratio cap and the no-WebGL fallback. */
-import { distinctColours, expect, LESSONS, openLesson, test } from './fixtures';
+import { distinctColours, expect, LESSONS, openLesson, saturatedPixels, test } from './fixtures';
 
 const frames = async (page: import('@playwright/test').Page): Promise<number> =>
   Number(await page.locator('.lesson-figure .stage').getAttribute('data-frames'));
@@ -89,6 +89,23 @@ test('each stage draws in its own render worker, and the figure shows the scene'
   await expect.poll(() => page.workers().length).toBe(1);
   await expect.poll(() => frames(page)).toBeGreaterThan(0);
   expect(await canvasColours(page)).toBeGreaterThan(8);
+});
+
+test('when a stage says it drew, its canvas shows the scene, so labels never float over a blank figure', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  for (const lesson of LESSONS) {
+    await openLesson(page, lesson.id);
+    // The canvas alone: the labels are what waits for the stage's first frame.
+    await page.addStyleTag({ content: '.stage-labels { visibility: hidden !important; }' });
+    await page.locator('.lesson-figure .stage[data-drawn]').waitFor();
+    const box = await page.locator('.lesson-figure canvas').boundingBox();
+    if (!box) throw new Error(`${lesson.id}: the figure's canvas has no box`);
+    // A page shot with a clip is taken at once; an element shot first waits for it to be stable.
+    const png = await page.screenshot({ clip: box });
+    expect(await saturatedPixels(page, png), lesson.id).toBeGreaterThan(1000);
+  }
 });
 
 test('without OffscreenCanvas the stage draws on the page itself', async ({ page }) => {
