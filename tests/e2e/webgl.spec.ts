@@ -108,6 +108,41 @@ test('when a stage says it drew, its canvas shows the scene, so labels never flo
   }
 });
 
+test('every shown label sits inside its figure, also the label of a vector that points past the view', async ({
+  page,
+}) => {
+  const cases = [
+    ...LESSONS.map((lesson) => ({ id: lesson.id, query: '' })),
+    // q × r = 2i − j reaches past the figure's left edge in the default view.
+    { id: 'cross-product', query: 'q=1,2,0&r=0,0,1' },
+  ];
+  for (const [width, height, { id, query }] of [
+    ...cases.map((c) => [1280, 800, c] as const),
+    ...cases.map((c) => [390, 844, c] as const),
+  ]) {
+    await page.setViewportSize({ width, height });
+    await openLesson(page, id, { query });
+    await page.locator('.lesson-figure .stage[data-drawn]').waitFor();
+    const outside = () =>
+      page.evaluate(() => {
+        const figure = document.querySelector('.lesson-figure canvas')!.getBoundingClientRect();
+        return [...document.querySelectorAll<HTMLElement>('.lesson-figure .scene-label')]
+          .filter((label) => label.offsetParent !== null && label.textContent !== '')
+          .filter((label) => {
+            const box = label.getBoundingClientRect();
+            return (
+              box.left < figure.left - 0.5 ||
+              box.right > figure.right + 0.5 ||
+              box.top < figure.top - 0.5 ||
+              box.bottom > figure.bottom + 0.5
+            );
+          })
+          .map((label) => label.textContent);
+      });
+    await expect.poll(outside, { message: `${id}?${query} at ${width} px` }).toEqual([]);
+  }
+});
+
 test('without OffscreenCanvas the stage draws on the page itself', async ({ page }) => {
   await page.addInitScript(() => {
     // eslint-disable-next-line @typescript-eslint/no-explicit-any

@@ -1,6 +1,7 @@
 /**
  * The stage's label layer places CSS labels again only when one could have moved: the camera, the
- * size, or a label's position, anchor, layers or visibility changed.
+ * size, or a label's position, anchor, layers or visibility changed. It keeps every label inside
+ * the figure.
  */
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
@@ -10,12 +11,19 @@ import { createLabelLayer } from '../../src/render/label-layer';
 /** What CSS2DObject checks before it takes a removed label's element out of the page. */
 class FakeElement {}
 
-/** Just enough of an element for CSS2DRenderer: it counts the writes of `style.transform`. */
+/**
+ * Just enough of an element for CSS2DRenderer: it counts the writes of `style.transform`, and is
+ * a 40 × 20 px label.
+ */
 function fakeElement(): HTMLElement & { transforms: number } {
   const target: Record<string, unknown> = {};
   const element = Object.assign(Object.create(FakeElement.prototype) as object, {
     ownerDocument: { defaultView: { Element: FakeElement } },
     transforms: 0,
+    textContent: 'q × r',
+    className: 'scene-label',
+    offsetWidth: 40,
+    offsetHeight: 20,
     parentNode: null as { children: unknown[] } | null,
     children: [] as unknown[],
     style: new Proxy(target, {
@@ -127,5 +135,45 @@ describe('createLabelLayer', () => {
     layer.render(scene, camera);
     expect(element.parentNode).toBe(layerElement);
     expect(group.children).toHaveLength(0);
+  });
+
+  /** The label's place on screen from the transform written last: `translate(x px, y px)`. */
+  const placed = (element: HTMLElement): { x: number; y: number } => {
+    const m = /translate\(([-\d.e]+)px, ([-\d.e]+)px\)/.exec(String(element.style.transform));
+    if (!m) throw new Error(`no placement in "${String(element.style.transform)}"`);
+    return { x: Number(m[1]), y: Number(m[2]) };
+  };
+
+  it('moves a label whose anchor is past the right edge back inside the figure, whole', () => {
+    const { scene, camera, label, element, layer } = setup();
+    // Visible half-width at z = 0, 5 units from a 45° camera with aspect 4:3 is about 2.76.
+    label.position.set(3.5, 0, 0);
+    scene.updateMatrixWorld();
+    layer.setSize(400, 300);
+    layer.render(scene, camera);
+    const { x, y } = placed(element);
+    // Centred on its anchor (center 0.5, 0.5): its right edge at x + 20 stays 4 px inside 400.
+    expect(x).toBe(400 - 4 - 20);
+    expect(y).toBeCloseTo(150, 9);
+  });
+
+  it('keeps a label past the top-left corner inside on both axes', () => {
+    const { scene, camera, label, element, layer } = setup();
+    label.position.set(-4, 3, 0);
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect(placed(element)).toEqual({ x: 4 + 20, y: 4 + 10 });
+  });
+
+  it('leaves a label inside the figure where three.js put it, written once', () => {
+    const { scene, camera, label, element, layer } = setup();
+    label.position.set(1, 0.5, 0);
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(1);
+    const { x, y } = placed(element);
+    expect(x).toBeGreaterThan(200);
+    expect(x).toBeLessThan(400 - 24);
+    expect(y).toBeLessThan(150);
   });
 });
