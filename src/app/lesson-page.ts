@@ -170,7 +170,7 @@ export function mountLessonPage(
   let invalidNotice: Notice | null = null;
   function reportInvalid(invalid: InvalidParam[]): void {
     for (const p of invalid)
-      if (!pendingInvalid.some((q) => q.key === p.key)) pendingInvalid.push(p);
+      if (!pendingInvalid.some((q) => q.key === p.key && q.raw === p.raw)) pendingInvalid.push(p);
     invalidNotice?.dismiss();
     invalidNotice = showNotice(notices, {
       kind: 'warning',

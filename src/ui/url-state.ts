@@ -36,11 +36,16 @@ export interface InvalidParam {
   readonly raw: string;
   /** What a valid value looks like; undefined for a parameter the lesson does not know. */
   readonly expects: string | undefined;
+  /** For a parameter given again: the first value, the one that counts. */
+  readonly first?: string;
 }
 
 /** The notice text for one ignored parameter: `Ignored t=abc: expected a number from 0 to 1`. */
 export function describeInvalid(param: InvalidParam): string {
-  const shown = param.raw.length > 40 ? `${param.raw.slice(0, 40)}…` : param.raw;
+  const shorten = (raw: string) => (raw.length > 40 ? `${raw.slice(0, 40)}…` : raw);
+  const shown = shorten(param.raw);
+  if (param.first !== undefined)
+    return `Ignored ${param.key}=${shown}: the link already gives ${param.key}=${shorten(param.first)}, and only the first counts`;
   return param.expects === undefined
     ? `Ignored ${param.key}=${shown}: this lesson has no setting called “${param.key}”`
     : `Ignored ${param.key}=${shown}: expected ${param.expects}`;
@@ -289,8 +294,8 @@ export function readParams<S extends Schema>(
   const values: Record<string, unknown> = {};
   const invalid: InvalidParam[] = [];
   for (const [key, spec] of Object.entries(schema)) {
-    const raw = params.get(key);
-    if (raw === null) {
+    const [raw, ...again] = params.getAll(key);
+    if (raw === undefined) {
       values[key] = spec.default;
       continue;
     }
@@ -306,6 +311,8 @@ export function readParams<S extends Schema>(
     } else {
       values[key] = value;
     }
+    // A link edited by hand can give a setting twice: say which one the lesson used.
+    for (const extra of again) invalid.push({ key, raw: extra, expects: spec.expects, first: raw });
   }
   return { values: values as Values<S>, invalid };
 }

@@ -73,6 +73,14 @@ for (const lesson of LESSONS) {
       await expect(page.locator('.notice-url')).toContainText('Ignored bogus=1');
       expect((await sliderValues(page))[0]).toBe(moved[0]);
       await expect(page.locator('.notice-url')).not.toContainText(`Ignored ${key}=`);
+
+      // Given twice: the first counts, and the notice says so.
+      await page.goto('about:blank');
+      await openLesson(page, lesson.id, { query: `${key}=${value}&${key}=abc` });
+      await expect(page.locator('.notice-url')).toContainText(
+        `Ignored ${key}=abc: the link already gives ${key}=${value}, and only the first counts`,
+      );
+      expect((await sliderValues(page))[0]).toBe(moved[0]);
     });
   });
 }

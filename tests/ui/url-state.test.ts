@@ -177,6 +177,26 @@ describe('hash helpers', () => {
     expect(readParams(schema, parseHash(buildHash('slerp', params)).params).values).toEqual(values);
   });
 
+  it('uses the first of a parameter given twice, and reports the other with the one it used', () => {
+    const { values, invalid } = readParams(schema, new URLSearchParams('t=0.3&method=lerp&t=0.7'));
+    expect(values).toEqual({ t: 0.3, method: 'lerp' });
+    expect(invalid).toEqual([
+      { key: 't', raw: '0.7', expects: 'a number from 0 to 1', first: '0.3' },
+    ]);
+    expect(describeInvalid(invalid[0]!)).toBe(
+      'Ignored t=0.7: the link already gives t=0.3, and only the first counts',
+    );
+  });
+
+  it('reports a bad first value and a repeat of it separately', () => {
+    const { values, invalid } = readParams(schema, new URLSearchParams('t=abc&t=0.7'));
+    expect(values.t).toBe(0.5);
+    expect(invalid.map(describeInvalid)).toEqual([
+      'Ignored t=abc: expected a number from 0 to 1',
+      'Ignored t=0.7: the link already gives t=abc, and only the first counts',
+    ]);
+  });
+
   it('names a parameter the lesson does not know', () => {
     expect(describeInvalid({ key: 'zoom', raw: '3', expects: undefined })).toBe(
       'Ignored zoom=3: this lesson has no setting called “zoom”',
