@@ -139,6 +139,23 @@ test.describe('slerp lesson', () => {
     await expect(axis).not.toHaveAttribute('aria-invalid', 'true');
   });
 
+  test('a typed key of any non-zero size is taken as its direction, and zero is refused with the fix', async ({
+    page,
+  }) => {
+    await openLesson(page, 'slerp');
+    await page.locator('.slerp-keys summary').click();
+    const field = page.getByTestId('slerp-q0');
+    const error = page.locator('.control-quat .control-error:visible');
+    await field.fill('1e-300 + 0i + 0j + 0k');
+    await expect(field).not.toHaveAttribute('aria-invalid', 'true');
+    await expect(error).toHaveCount(0);
+    expect(new URLSearchParams((await settledHash(page)).split('?')[1]).get('q0')).toBe('1,0,0,0');
+    await field.fill('0');
+    await expect(error).toContainText('A rotation needs a non-zero quaternion');
+    await expect(error).toContainText('Make one part non-zero');
+    expect(new URLSearchParams((await settledHash(page)).split('?')[1]).get('q0')).toBe('1,0,0,0');
+  });
+
   test('near-equal and opposite keys show no NaN anywhere and explain the stable form', async ({
     page,
   }) => {

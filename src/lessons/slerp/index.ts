@@ -238,7 +238,11 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       value: state[key],
       hint: 'a + bi + cj + dk or four numbers; normalised to unit length',
       validate: (q) =>
-        norm(q) > 1e-12 ? null : 'A rotation needs a non-zero quaternion (0 has no direction).',
+        // Any non-zero size will do: only the direction is kept, and normalize() scales tiny
+        // and huge parts safely (1e-300 is as good a key as 1).
+        norm(q) > 0
+          ? null
+          : 'A rotation needs a non-zero quaternion: 0 has no direction. Make one part non-zero.',
       onChange: (q) => update({ [key]: normalize(q) } as Partial<SlerpState>),
     });
     field.input.dataset.testid = `slerp-${key}`;

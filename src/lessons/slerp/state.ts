@@ -3,7 +3,7 @@
  * MATLAB section are all views of one `SlerpState`; every change goes through `update()` in index.ts,
  * which writes the URL with these specs.
  */
-import { fromAxisAngle, negate, normalize, quat, vec3 } from '../../math';
+import { fromAxisAngle, negate, norm, normalize, quat, vec3 } from '../../math';
 import type { Quat } from '../../math';
 import { boolParam, enumParam, intParam, numberParam } from '../../ui/url-state';
 import type { ParamSpec } from '../../ui/url-state';
@@ -74,8 +74,8 @@ export function quatParam(defaultValue: Quat): ParamSpec<Quat> {
       const nums = parts.map((p) => (p.trim() === '' ? NaN : Number(p)));
       if (!nums.every(Number.isFinite)) return undefined;
       const [w, x, y, z] = nums as [number, number, number, number];
-      const n = Math.hypot(w, x, y, z);
-      if (!(n > 1e-150) || !Number.isFinite(n)) return undefined;
+      const n = norm(quat(w, x, y, z));
+      if (!(n > 0) || !Number.isFinite(n)) return undefined;
       // A key that is already unit is kept bit for bit, so a URL round-trips exactly.
       return Math.abs(n - 1) < 1e-15 ? quat(w, x, y, z) : unit(w, x, y, z);
     },

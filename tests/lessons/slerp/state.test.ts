@@ -29,6 +29,16 @@ describe('slerp lesson URL schema', () => {
     expect(norm(q)).toBeCloseTo(1, 15);
   });
 
+  it('reads a key of any non-zero size, however small or large, as its direction', () => {
+    const spec = quatParam(DEFAULT_STATE.q0);
+    for (const raw of ['1e-300,0,0,0', '0,3e-310,0,4e-310', '1e300,1e300,0,0']) {
+      const q = spec.parse(raw)!;
+      expect(q, raw).toBeDefined();
+      expect(norm(q), raw).toBeCloseTo(1, 14);
+    }
+    expect(spec.parse('0,3e-310,0,4e-310')!.x).toBeCloseTo(0.6, 14);
+  });
+
   it('rejects malformed, non-finite or zero key quaternions instead of producing NaN', () => {
     const spec = quatParam(DEFAULT_STATE.q0);
     for (const raw of [
