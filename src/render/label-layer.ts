@@ -15,6 +15,57 @@ export interface LabelLayer {
   setSize(width: number, height: number): void;
   /** Places the labels for `camera`, unless nothing they depend on changed since the last time. */
   render(scene: THREE.Scene, camera: THREE.Camera): void;
+  dispose(): void;
+}
+
+/** A label's border box in CSS px. */
+export interface LabelSize {
+  width: number;
+  height: number;
+}
+
+/** Where labels' sizes come from: known once laid out, and reported when they change. */
+export interface LabelSizes {
+  /** The size of `element`, or undefined until it has been laid out. */
+  get(element: HTMLElement): LabelSize | undefined;
+  /** Starts following `element`'s size (calling again is free). */
+  watch(element: HTMLElement): void;
+  dispose(): void;
+}
+
+/**
+ * Label sizes from a ResizeObserver: it reports after the browser's own layout, so nothing is
+ * measured on the page's thread, not even for a label whose text changes with every slider step.
+ */
+function observedSizes(changed: (element: HTMLElement) => void): LabelSizes {
+  const sizes = new WeakMap<Element, LabelSize>();
+  const watched = new WeakSet<Element>();
+  const observer =
+    typeof ResizeObserver === 'function'
+      ? new ResizeObserver((entries) => {
+          for (const entry of entries) {
+            const box = entry.borderBoxSize?.[0];
+            const width = box ? box.inlineSize : (entry.target as HTMLElement).offsetWidth;
+            const height = box ? box.blockSize : (entry.target as HTMLElement).offsetHeight;
+            const known = sizes.get(entry.target);
+            if (known && known.width === width && known.height === height) continue;
+            if (known) {
+              known.width = width;
+              known.height = height;
+            } else sizes.set(entry.target, { width, height });
+            changed(entry.target as HTMLElement);
+          }
+        })
+      : null;
+  return {
+    get: (element) => sizes.get(element),
+    watch(element) {
+      if (watched.has(element) || !observer) return;
+      watched.add(element);
+      observer.observe(element, { box: 'border-box' });
+    },
+    dispose: () => observer?.disconnect(),
+  };
 }
 
 /**
@@ -46,54 +97,65 @@ function placement(object: THREE.Object3D, layer: HTMLElement, out: number[], n:
   return n;
 }
 
-/** A label's size in CSS px, measured once per text and class (a measure can force a layout). */
-interface Measured {
-  readonly text: string;
-  readonly className: string;
-  readonly width: number;
-  readonly height: number;
+/** Where a label's anchor fell on screen the last time it was placed, before any move inside. */
+interface Anchor {
+  x: number;
+  y: number;
+  cx: number;
+  cy: number;
+  moved: boolean;
 }
 
-/** The label's size, or null while it has none (not laid out yet): it is measured again then. */
-function measure(element: HTMLElement, sizes: WeakMap<HTMLElement, Measured>): Measured | null {
-  const text = element.textContent ?? '';
-  const known = sizes.get(element);
-  if (known && known.text === text && known.className === element.className) return known;
-  const size = {
-    text,
-    className: element.className,
-    width: element.offsetWidth,
-    height: element.offsetHeight,
-  };
-  if (!(size.width > 0 && size.height > 0)) return null;
-  sizes.set(element, size);
-  return size;
+/** Whether a label of `size` at `anchor` crosses the edge of a `width` × `height` figure. */
+function crosses(anchor: Anchor, size: LabelSize, width: number, height: number): boolean {
+  const left = anchor.x - anchor.cx * size.width;
+  const top = anchor.y - anchor.cy * size.height;
+  return (
+    left < EDGE ||
+    top < EDGE ||
+    left + size.width > width - EDGE ||
+    top + size.height > height - EDGE
+  );
 }
 
 /**
  * Moves each shown label whose box would cross the figure's edge back inside it. three.js places
  * a label at its anchor's projection, wherever that is: the label of a long vector, or of one
- * turned toward the edge, was cut off by the figure's frame, or hidden by it altogether.
+ * turned toward the edge, was cut off by the figure's frame, or hidden by it altogether. (The box
+ * is the unrotated one: no label here sets `rotation2D`.)
  */
 function keepInside(
   object: THREE.Object3D,
-  viewProjection: THREE.Matrix4,
-  width: number,
-  height: number,
-  sizes: WeakMap<HTMLElement, Measured>,
-  at: THREE.Vector3,
+  context: {
+    readonly viewProjection: THREE.Matrix4;
+    readonly width: number;
+    readonly height: number;
+    readonly sizes: LabelSizes;
+    readonly anchors: WeakMap<HTMLElement, Anchor>;
+    readonly at: THREE.Vector3;
+  },
 ): void {
   if (!object.visible) return;
   const label = object as Partial<CSS2DObject> & { isCSS2DObject?: boolean; rotation2D?: number };
   const element = label.element;
   if (label.isCSS2DObject && element && element.style.display !== 'none') {
-    const size = measure(element, sizes);
+    const { width, height, at } = context;
+    context.sizes.watch(element);
+    at.setFromMatrixPosition(object.matrixWorld).applyMatrix4(context.viewProjection);
+    let anchor = context.anchors.get(element);
+    if (!anchor) {
+      anchor = { x: 0, y: 0, cx: 0.5, cy: 0.5, moved: false };
+      context.anchors.set(element, anchor);
+    }
+    anchor.x = ((at.x + 1) * width) / 2;
+    anchor.y = ((1 - at.y) * height) / 2;
+    anchor.cx = label.center?.x ?? 0.5;
+    anchor.cy = label.center?.y ?? 0.5;
+    anchor.moved = false;
+    // Not laid out yet: its size, when it comes, places it again if it needs to move.
+    const size = context.sizes.get(element);
     if (size) {
-      at.setFromMatrixPosition(object.matrixWorld).applyMatrix4(viewProjection);
-      const x = ((at.x + 1) * width) / 2;
-      const y = ((1 - at.y) * height) / 2;
-      const cx = label.center?.x ?? 0.5;
-      const cy = label.center?.y ?? 0.5;
+      const { x, y, cx, cy } = anchor;
       // A label wider than the figure keeps its left edge in view.
       const inX = Math.max(
         EDGE + cx * size.width,
@@ -105,16 +167,23 @@ function keepInside(
       );
       // A label inside keeps three.js's own transform: no write, and no style change to apply.
       if (inX !== x || inY !== y) {
+        anchor.moved = true;
         element.style.transform = `translate(${-100 * cx}%, ${-100 * cy}%) translate(${inX}px, ${inY}px) rotate(${-(label.rotation2D ?? 0)}rad)`;
       }
     }
   }
   const children = object.children;
-  for (let i = 0; i < children.length; i++)
-    keepInside(children[i]!, viewProjection, width, height, sizes, at);
+  for (let i = 0; i < children.length; i++) keepInside(children[i]!, context);
 }
 
-export function createLabelLayer(): LabelLayer {
+export function createLabelLayer(
+  options: {
+    /** Asks for the labels to be placed again: a label's size changed where it matters. */
+    readonly onResize?: () => void;
+    /** Where sizes come from, told what to call on a change (a ResizeObserver by default). */
+    readonly sizes?: (changed: (element: HTMLElement) => void) => LabelSizes;
+  } = {},
+): LabelLayer {
   const renderer = new CSS2DRenderer();
   let width = 0;
   let height = 0;
@@ -122,9 +191,25 @@ export function createLabelLayer(): LabelLayer {
   const placed: number[] = [];
   let placedLength = -1;
   const checked: number[] = [];
-  const sizes = new WeakMap<HTMLElement, Measured>();
-  const viewProjection = new THREE.Matrix4();
-  const at = new THREE.Vector3();
+  const sizes = (options.sizes ?? observedSizes)((element) => resized(element));
+  const anchors = new WeakMap<HTMLElement, Anchor>();
+  // A label whose text grew (or shrank) moves only if it is at an edge, or now crosses one.
+  const resized = (element: HTMLElement): void => {
+    const anchor = anchors.get(element);
+    const size = sizes.get(element);
+    if (!anchor || !size) return;
+    if (!anchor.moved && !crosses(anchor, size, width, height)) return;
+    placedLength = -1;
+    options.onResize?.();
+  };
+  const context = {
+    viewProjection: new THREE.Matrix4(),
+    width: 0,
+    height: 0,
+    sizes,
+    anchors,
+    at: new THREE.Vector3(),
+  };
 
   const capture = (scene: THREE.Scene, camera: THREE.Camera, out: number[]): number => {
     let n = 0;
@@ -153,10 +238,13 @@ export function createLabelLayer(): LabelLayer {
       for (let i = 0; same && i < n; i++) same = checked[i] === placed[i];
       if (same) return;
       renderer.render(scene, camera);
-      viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
-      keepInside(scene, viewProjection, width, height, sizes, at);
+      context.viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+      context.width = width;
+      context.height = height;
+      keepInside(scene, context);
       // Taken again after the render, which brought the world matrices up to date.
       placedLength = capture(scene, camera, placed);
     },
+    dispose: () => sizes.dispose(),
   };
 }

@@ -549,7 +549,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
       root.append(drawing);
     }
 
-    labels = createLabelLayer();
+    labels = createLabelLayer({ onResize: () => requestRender() });
     labels.domElement.className = 'stage-labels';
     labels.domElement.setAttribute('aria-hidden', 'true');
     root.append(labels.domElement);
@@ -627,6 +627,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
       raf = 0;
       animations.clear();
       observer?.disconnect();
+      labels?.dispose();
       dark?.removeEventListener('change', onScheme);
       controls?.removeEventListener('change', requestRender);
       controls?.dispose();

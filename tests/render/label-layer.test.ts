@@ -6,24 +6,17 @@
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { createLabelLayer } from '../../src/render/label-layer';
+import { createLabelLayer, type LabelSize } from '../../src/render/label-layer';
 
 /** What CSS2DObject checks before it takes a removed label's element out of the page. */
 class FakeElement {}
 
-/**
- * Just enough of an element for CSS2DRenderer: it counts the writes of `style.transform`, and is
- * a 40 × 20 px label.
- */
+/** Just enough of an element for CSS2DRenderer: it counts the writes of `style.transform`. */
 function fakeElement(): HTMLElement & { transforms: number } {
   const target: Record<string, unknown> = {};
   const element = Object.assign(Object.create(FakeElement.prototype) as object, {
     ownerDocument: { defaultView: { Element: FakeElement } },
     transforms: 0,
-    textContent: 'q × r',
-    className: 'scene-label',
-    offsetWidth: 40,
-    offsetHeight: 20,
     parentNode: null as { children: unknown[] } | null,
     children: [] as unknown[],
     style: new Proxy(target, {
@@ -53,7 +46,8 @@ describe('createLabelLayer', () => {
   });
   afterEach(() => vi.unstubAllGlobals());
 
-  const setup = () => {
+  /** Every label is 40 × 20 px (a browser lays them out; here the test says what they measure). */
+  const setup = (size: LabelSize = { width: 40, height: 20 }) => {
     const scene = new THREE.Scene();
     const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 100);
     camera.position.set(0, 0, 5);
@@ -64,9 +58,16 @@ describe('createLabelLayer', () => {
     group.add(label);
     scene.add(group);
     scene.updateMatrixWorld();
-    const layer = createLabelLayer();
+    const resized = { count: 0, changed: (_: HTMLElement): void => undefined };
+    const layer = createLabelLayer({
+      onResize: () => (resized.count += 1),
+      sizes: (changed) => {
+        resized.changed = changed;
+        return { get: () => size, watch() {}, dispose() {} };
+      },
+    });
     layer.setSize(400, 300);
-    return { scene, camera, label, group, element, layer };
+    return { scene, camera, label, group, element, layer, size, resized };
   };
 
   it('places the labels on the first render and not again while nothing moved', () => {
@@ -146,7 +147,7 @@ describe('createLabelLayer', () => {
 
   it('moves a label whose anchor is past the right edge back inside the figure, whole', () => {
     const { scene, camera, label, element, layer } = setup();
-    // Visible half-width at z = 0, 5 units from a 45° camera with aspect 4:3 is about 2.76.
+    // The view's half-width at z = 0, 5 units from a 45° camera of aspect 1, is 5 tan 22.5° ≈ 2.07.
     label.position.set(3.5, 0, 0);
     scene.updateMatrixWorld();
     layer.setSize(400, 300);
@@ -175,5 +176,39 @@ describe('createLabelLayer', () => {
     expect(x).toBeGreaterThan(200);
     expect(x).toBeLessThan(400 - 24);
     expect(y).toBeLessThan(150);
+  });
+
+  it('keeps a label with a corner anchor inside by its whole box', () => {
+    const { scene, camera, label, element, layer } = setup();
+    // Anchored at its top-left corner: the box reaches 40 px right of the anchor.
+    label.center.set(0, 0);
+    label.position.set(3.5, 0, 0);
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect(placed(element).x).toBe(400 - 4 - 40);
+  });
+
+  it('places a label at the edge again when its text grows, and leaves one in the middle alone', () => {
+    const { scene, camera, label, element, layer, size, resized } = setup();
+    // Inside at 40 px wide, just: its anchor is about 30 px from the right edge.
+    label.position.set(1.75, 0, 0);
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect(element.transforms).toBe(1);
+    const x = placed(element).x;
+    expect(x + 20).toBeLessThan(400 - 4);
+    // Its text grows to 80 px: now it would cross the edge, so the layer asks to place it again.
+    size.width = 80;
+    resized.changed(element);
+    expect(resized.count).toBe(1);
+    layer.render(scene, camera);
+    expect(placed(element).x).toBe(400 - 4 - 40);
+    // A label in the middle grows too, with room to spare: nothing to place again.
+    label.position.set(0, 0, 0);
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    size.width = 100;
+    resized.changed(element);
+    expect(resized.count).toBe(1);
   });
 });
