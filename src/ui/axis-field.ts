@@ -86,6 +86,8 @@ export function createAxisField(options: {
   error.id = `${id}-error`;
   error.className = 'control-error';
   error.hidden = true;
+  // Announced as it appears, like the quaternion field's message.
+  error.setAttribute('role', 'alert');
   input.setAttribute('aria-describedby', `${id}-hint`);
   let message: string | null = null;
 

@@ -129,8 +129,14 @@ test.describe('slerp lesson', () => {
       '“abc” is not a number. Use digits, a point and a minus sign, like −0.5. Still using 1, 0, 0.',
     );
     await expect(axis).toHaveAttribute('aria-invalid', 'true');
-    // Typing on keeps the text and its message, even as the lesson redraws around it.
-    await setRange(page, 'slerp-t', 0.7);
+    // The field keeps the text and its message while the lesson redraws the keys' editors
+    // around it (q₀'s angle moves with the focus still here).
+    await page.getByLabel('q₀ angle').evaluate((el) => {
+      const input = el as HTMLInputElement;
+      input.value = '60';
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await expect(axis).toBeFocused();
     await expect(axis).toHaveValue('abc');
     await expect(error).toBeVisible();
     expect(new URLSearchParams((await settledHash(page)).split('?')[1]).get('q1')).toBe('0,1,0,0');
