@@ -36,16 +36,15 @@ export interface InvalidParam {
   readonly raw: string;
   /** What a valid value looks like; undefined for a parameter the lesson does not know. */
   readonly expects: string | undefined;
-  /** For a parameter given again: the first value, the one that counts. */
-  readonly first?: string;
+  /** Given again after a first value, which is the one that counts. */
+  readonly repeat?: true;
 }
 
 /** The notice text for one ignored parameter: `Ignored t=abc: expected a number from 0 to 1`. */
 export function describeInvalid(param: InvalidParam): string {
-  const shorten = (raw: string) => (raw.length > 40 ? `${raw.slice(0, 40)}…` : raw);
-  const shown = shorten(param.raw);
-  if (param.first !== undefined)
-    return `Ignored ${param.key}=${shown}: the link already gives ${param.key}=${shorten(param.first)}, and only the first counts`;
+  const shown = param.raw.length > 40 ? `${param.raw.slice(0, 40)}…` : param.raw;
+  if (param.repeat)
+    return `Ignored ${param.key}=${shown}: ${param.key} is given earlier in this link, and only the first one counts. Remove one of them`;
   return param.expects === undefined
     ? `Ignored ${param.key}=${shown}: this lesson has no setting called “${param.key}”`
     : `Ignored ${param.key}=${shown}: expected ${param.expects}`;
@@ -312,7 +311,8 @@ export function readParams<S extends Schema>(
       values[key] = value;
     }
     // A link edited by hand can give a setting twice: say which one the lesson used.
-    for (const extra of again) invalid.push({ key, raw: extra, expects: spec.expects, first: raw });
+    for (const extra of again)
+      if (extra !== raw) invalid.push({ key, raw: extra, expects: spec.expects, repeat: true });
   }
   return { values: values as Values<S>, invalid };
 }

@@ -78,7 +78,7 @@ for (const lesson of LESSONS) {
       await page.goto('about:blank');
       await openLesson(page, lesson.id, { query: `${key}=${value}&${key}=abc` });
       await expect(page.locator('.notice-url')).toContainText(
-        `Ignored ${key}=abc: the link already gives ${key}=${value}, and only the first counts`,
+        `Ignored ${key}=abc: ${key} is given earlier in this link, and only the first one counts`,
       );
       expect((await sliderValues(page))[0]).toBe(moved[0]);
     });

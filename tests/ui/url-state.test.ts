@@ -177,15 +177,21 @@ describe('hash helpers', () => {
     expect(readParams(schema, parseHash(buildHash('slerp', params)).params).values).toEqual(values);
   });
 
-  it('uses the first of a parameter given twice, and reports the other with the one it used', () => {
+  it('uses the first of a parameter given twice, and reports the other with the fix', () => {
     const { values, invalid } = readParams(schema, new URLSearchParams('t=0.3&method=lerp&t=0.7'));
     expect(values).toEqual({ t: 0.3, method: 'lerp' });
     expect(invalid).toEqual([
-      { key: 't', raw: '0.7', expects: 'a number from 0 to 1', first: '0.3' },
+      { key: 't', raw: '0.7', expects: 'a number from 0 to 1', repeat: true },
     ]);
     expect(describeInvalid(invalid[0]!)).toBe(
-      'Ignored t=0.7: the link already gives t=0.3, and only the first counts',
+      'Ignored t=0.7: t is given earlier in this link, and only the first one counts. Remove one of them',
     );
+  });
+
+  it('says nothing of a parameter repeated with the same value', () => {
+    const { values, invalid } = readParams(schema, new URLSearchParams('t=0.3&t=0.3'));
+    expect(values.t).toBe(0.3);
+    expect(invalid).toEqual([]);
   });
 
   it('reports a bad first value and a repeat of it separately', () => {
@@ -193,7 +199,7 @@ describe('hash helpers', () => {
     expect(values.t).toBe(0.5);
     expect(invalid.map(describeInvalid)).toEqual([
       'Ignored t=abc: expected a number from 0 to 1',
-      'Ignored t=0.7: the link already gives t=abc, and only the first counts',
+      'Ignored t=0.7: t is given earlier in this link, and only the first one counts. Remove one of them',
     ]);
   });
 
