@@ -18,7 +18,7 @@ const scope = self as unknown as WorkerScope;
 let canvas: OffscreenCanvas | null = null;
 let renderer: THREE.WebGLRenderer | null = null;
 let lost = false;
-/** Whether this context has drawn a frame yet (again false after the context is restored). */
+/** Whether the first frame has been drawn: only it waits for its pixels (see `render`). */
 let shown = false;
 const pixel = new Uint8Array(4);
 const mirror = createMirrorReader();
@@ -36,7 +36,6 @@ function start(message: Extract<ToRenderWorker, { type: 'start' }>): void {
   });
   canvas.addEventListener('webglcontextrestored', () => {
     lost = false;
-    shown = false;
     scope.postMessage({ type: 'restored' });
   });
   renderer = new THREE.WebGLRenderer({ canvas, context: gl, antialias: message.antialias });
@@ -83,6 +82,8 @@ function render(): void {
   };
   // A frame reaches the compositor when this task ends: the first answer waits for the next
   // animation frame, by when it has, so that the labels do not come before it on a busy machine.
+  // (Without a worker rAF it goes at once, a moment early. While the page is hidden, the rAF
+  // waits, as the page's own does: the answer comes when the reader is back.)
   if (first && scope.requestAnimationFrame)
     scope.requestAnimationFrame(() => scope.postMessage(answer));
   else scope.postMessage(answer);

@@ -83,11 +83,15 @@ export async function seriousA11yViolations(page: Page): Promise<string[]> {
 }
 
 /**
- * The number of distinct colours in a screenshot of `selector` (decoded in the page itself, so no
- * PNG library is needed). A blank canvas has one.
+ * What a PNG holds, decoded in the page itself (so no PNG library is needed): its distinct
+ * colours (counted up to 65; a blank canvas has one) and its strongly coloured pixels (max − min
+ * channel over 60: the scenes' axes and objects are, the figure's background, its grey buttons
+ * and a blank canvas are not).
  */
-export async function distinctColours(page: Page, selector: string): Promise<number> {
-  const png = await page.locator(selector).first().screenshot();
+async function pixelStats(
+  page: Page,
+  png: Buffer,
+): Promise<{ colours: number; saturated: number }> {
   return page.evaluate(async (base64) => {
     const image = new Image();
     image.src = `data:image/png;base64,${base64}`;
@@ -100,40 +104,26 @@ export async function distinctColours(page: Page, selector: string): Promise<num
     ctx.drawImage(image, 0, 0);
     const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
     const colours = new Set<number>();
-    for (let i = 0; i < data.length; i += 4) {
-      colours.add(((data[i] ?? 0) << 16) | ((data[i + 1] ?? 0) << 8) | (data[i + 2] ?? 0));
-      if (colours.size > 64) break;
-    }
-    return colours.size;
-  }, png.toString('base64'));
-}
-
-/**
- * The number of strongly coloured pixels in a PNG (max − min channel over 60), decoded in the
- * page. The scenes' axes and objects are saturated; the figure's background, its grey buttons and
- * a blank canvas are not.
- */
-export async function saturatedPixels(page: Page, png: Buffer): Promise<number> {
-  return page.evaluate(async (base64) => {
-    const image = new Image();
-    image.src = `data:image/png;base64,${base64}`;
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const ctx = canvas.getContext('2d');
-    if (!ctx) throw new Error('no 2D context');
-    ctx.drawImage(image, 0, 0);
-    const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
-    let count = 0;
+    let saturated = 0;
     for (let i = 0; i < data.length; i += 4) {
       const r = data[i] ?? 0;
       const g = data[i + 1] ?? 0;
       const b = data[i + 2] ?? 0;
-      if (Math.max(r, g, b) - Math.min(r, g, b) > 60) count += 1;
+      if (colours.size <= 64) colours.add((r << 16) | (g << 8) | b);
+      if (Math.max(r, g, b) - Math.min(r, g, b) > 60) saturated += 1;
     }
-    return count;
+    return { colours: colours.size, saturated };
   }, png.toString('base64'));
+}
+
+/** The number of distinct colours (up to 65) in a screenshot of `selector`. */
+export async function distinctColours(page: Page, selector: string): Promise<number> {
+  return (await pixelStats(page, await page.locator(selector).first().screenshot())).colours;
+}
+
+/** The number of strongly coloured pixels in a PNG (see {@link pixelStats}). */
+export async function saturatedPixels(page: Page, png: Buffer): Promise<number> {
+  return (await pixelStats(page, png)).saturated;
 }
 
 /** True when the document is wider than the viewport (horizontal scrolling). */

@@ -6,8 +6,11 @@
 import type { Page } from '@playwright/test';
 import { expect, openLesson, settledHash, test } from './fixtures';
 
-const frames = async (page: Page): Promise<number> =>
-  Number(await page.locator('.lesson-figure .stage').getAttribute('data-frames'));
+/** Frames drawn so far, once there is a first one (a count of 0 would make "more" vacuous). */
+const frames = async (page: Page): Promise<number> => {
+  await page.locator('.lesson-figure .stage[data-frames]').waitFor();
+  return Number(await page.locator('.lesson-figure .stage').getAttribute('data-frames'));
+};
 
 const panel = (page: Page, id: string) => page.locator(`.lesson-text figure.eqp[data-eq="${id}"]`);
 

@@ -183,6 +183,8 @@ test.describe('lesson gimbal', () => {
       'aria-pressed',
       'false',
     );
+    // From the first frame on (its shaders take a software renderer a while to compile).
+    await page.locator('.lesson-figure .stage[data-frames]').waitFor();
     await page.waitForTimeout(500);
     const frames = await page.locator('.lesson-figure .stage').getAttribute('data-frames');
     await page.waitForTimeout(500);
