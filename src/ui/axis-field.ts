@@ -5,8 +5,7 @@
  * the same typo gets the same message everywhere.
  */
 import type { Vec3 } from '../math';
-import { uniqueId } from './controls';
-import './quat-field.css';
+import { createTextField } from './text-field';
 
 export interface AxisField {
   readonly element: HTMLElement;
@@ -65,65 +64,34 @@ export function createAxisField(options: {
   value: Vec3;
   onChange: (value: Vec3) => void;
 }): AxisField {
-  const id = uniqueId('axis-field');
-  const element = document.createElement('div');
-  element.className = 'control control-axis';
-  const label = document.createElement('label');
-  label.htmlFor = id;
-  label.className = 'control-label';
-  label.textContent = options.label;
-  const input = document.createElement('input');
-  input.type = 'text';
-  input.id = id;
-  input.className = 'control-input';
-  input.autocomplete = 'off';
-  input.spellcheck = false;
-  const hint = document.createElement('p');
-  hint.id = `${id}-hint`;
-  hint.className = 'control-hint';
-  hint.textContent = 'three numbers x, y, z; normalised for you';
-  const error = document.createElement('p');
-  error.id = `${id}-error`;
-  error.className = 'control-error';
-  error.hidden = true;
-  // Announced as it appears, like the quaternion field's message.
-  error.setAttribute('role', 'alert');
-  input.setAttribute('aria-describedby', `${id}-hint`);
-  let message: string | null = null;
-
+  const field = createTextField({
+    kind: 'axis',
+    label: options.label,
+    hint: 'three numbers x, y, z; normalised for you',
+  });
+  const { element, input } = field;
   let last = options.value;
   const set = (value: Vec3): void => {
     last = value;
     input.value = show(value);
-    message = null;
-    input.removeAttribute('aria-invalid');
-    input.setAttribute('aria-describedby', `${id}-hint`);
-    error.hidden = true;
+    field.showMessage(null);
   };
   input.addEventListener('input', () => {
     const parsed = parseAxis(input.value);
     if (parsed.ok) {
-      message = null;
-      input.removeAttribute('aria-invalid');
-      input.setAttribute('aria-describedby', `${id}-hint`);
-      error.hidden = true;
+      field.showMessage(null);
       last = parsed.value;
       options.onChange(parsed.value);
     } else {
-      message = parsed.error;
-      input.setAttribute('aria-invalid', 'true');
-      input.setAttribute('aria-describedby', `${id}-hint ${id}-error`);
-      error.textContent = `${parsed.error} Still using ${show(last)}.`;
-      error.hidden = false;
+      field.showMessage(`${parsed.error} Still using ${show(last)}.`);
     }
   });
   set(options.value);
-  element.append(label, input, hint, error);
   return {
     element,
     input,
     get error() {
-      return message;
+      return field.message;
     },
     set,
   };

@@ -5,7 +5,7 @@
  */
 import { quatPlain as quatText } from '../equations';
 import { parseQuaternion, type Quat } from '../math';
-import './quat-field.css';
+import { createTextField } from './text-field';
 
 export interface QuatFieldOptions {
   readonly label: string;
@@ -37,81 +37,46 @@ export interface QuatField {
   dispose(): void;
 }
 
-let serial = 0;
-
 export function createQuatField(options: QuatFieldOptions): QuatField {
-  serial += 1;
-  const id = `quat-field-${serial}`;
-  const element = document.createElement('div');
-  element.className = 'control control-quat';
-  const label = document.createElement('label');
-  label.htmlFor = id;
-  label.className = 'control-label';
-  label.textContent = options.label;
-  const input = document.createElement('input');
-  input.type = 'text';
-  input.id = id;
-  input.autocomplete = 'off';
-  input.spellcheck = false;
+  const field = createTextField({
+    kind: 'quat',
+    label: options.label,
+    hint: options.hint ?? 'a + bi + cj + dk, or four numbers',
+  });
+  const { element, input } = field;
   input.inputMode = 'text';
-  input.className = 'control-input';
-  const hint = document.createElement('p');
-  hint.id = `${id}-hint`;
-  hint.className = 'control-hint';
-  hint.textContent = options.hint ?? 'a + bi + cj + dk, or four numbers';
-  const error = document.createElement('p');
-  error.id = `${id}-error`;
-  error.className = 'control-error';
-  error.setAttribute('role', 'alert');
-  error.hidden = true;
-  element.append(label, input, hint, error);
-
   let value = options.value;
-  let message: string | null = null;
   const digits = options.digits ?? 4;
   input.value = quatText(value, digits);
-
-  const describe = () => {
-    input.setAttribute('aria-describedby', message ? `${error.id} ${hint.id}` : hint.id);
-  };
-  const showError = (text: string | null) => {
-    message = text;
-    error.textContent = text ?? '';
-    error.hidden = text === null;
-    if (text) input.setAttribute('aria-invalid', 'true');
-    else input.removeAttribute('aria-invalid');
-    describe();
-  };
-  describe();
 
   const onInput = () => {
     const text = input.value;
     if (text.trim() === '') {
-      showError(
+      field.showMessage(
         `Type a quaternion such as 1 + 2i − 3j + 4k; still using ${quatText(value, digits)}.`,
       );
       return;
     }
     const parsed = parseQuaternion(text);
     if (!parsed.ok) {
-      showError(`${parsed.error} Still using ${quatText(value, digits)}.`);
+      field.showMessage(`${parsed.error} Still using ${quatText(value, digits)}.`);
       return;
     }
     const { w, x, y, z } = parsed.value;
     const max = options.maxPart;
     if (max !== undefined && Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z)) > max) {
       const limit = max.toLocaleString('en');
-      showError(
+      field.showMessage(
         `Keep each part between −${limit} and ${limit}, so that a link can hold it. Still using ${quatText(value, digits)}.`,
       );
       return;
     }
     const problem = options.validate?.(parsed.value) ?? null;
     if (problem) {
-      showError(`${problem} Still using ${quatText(value, digits)}.`);
+      field.showMessage(`${problem} Still using ${quatText(value, digits)}.`);
       return;
     }
-    showError(null);
+    field.showMessage(null);
     value = parsed.value;
     options.onChange(value);
   };
@@ -125,12 +90,12 @@ export function createQuatField(options: QuatFieldOptions): QuatField {
       return value;
     },
     get error() {
-      return message;
+      return field.message;
     },
     set(next) {
       value = next;
       input.value = quatText(next, digits);
-      showError(null);
+      field.showMessage(null);
     },
     dispose() {
       input.removeEventListener('input', onInput);
