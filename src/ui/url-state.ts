@@ -36,15 +36,17 @@ export interface InvalidParam {
   readonly raw: string;
   /** What a valid value looks like; undefined for a parameter the lesson does not know. */
   readonly expects: string | undefined;
-  /** Given again after a first value, which is the one that counts. */
-  readonly repeat?: true;
+  /** For a setting given again: the value used instead (the first one given that reads). */
+  readonly instead?: string;
 }
 
 /** The notice text for one ignored parameter: `Ignored t=abc: expected a number from 0 to 1`. */
 export function describeInvalid(param: InvalidParam): string {
   const shown = param.raw.length > 40 ? `${param.raw.slice(0, 40)}…` : param.raw;
-  if (param.repeat)
-    return `Ignored ${param.key}=${shown}: ${param.key} is given earlier in this link, and only the first one counts. Remove one of them`;
+  if (param.instead !== undefined) {
+    const used = param.instead.length > 40 ? `${param.instead.slice(0, 40)}…` : param.instead;
+    return `Ignored ${param.key}=${shown}: this link already sets ${param.key}=${used}, which is used. Remove one of them`;
+  }
   return param.expects === undefined
     ? `Ignored ${param.key}=${shown}: this lesson has no setting called “${param.key}”`
     : `Ignored ${param.key}=${shown}: expected ${param.expects}`;
@@ -293,26 +295,30 @@ export function readParams<S extends Schema>(
   const values: Record<string, unknown> = {};
   const invalid: InvalidParam[] = [];
   for (const [key, spec] of Object.entries(schema)) {
-    const [raw, ...again] = params.getAll(key);
-    if (raw === undefined) {
-      values[key] = spec.default;
-      continue;
+    const given = params.getAll(key);
+    values[key] = spec.default;
+    // A link edited by hand can give a setting twice: the first value that reads counts, and
+    // every other one is named (a bad one with what was expected).
+    let used: string | undefined;
+    for (const raw of given) {
+      if (raw === used) continue;
+      if (used !== undefined) {
+        invalid.push({ key, raw, expects: spec.expects, instead: used });
+        continue;
+      }
+      let value: unknown;
+      try {
+        value = spec.parse(raw);
+      } catch {
+        value = undefined;
+      }
+      if (value === undefined) {
+        invalid.push({ key, raw, expects: spec.expects });
+      } else {
+        values[key] = value;
+        used = raw;
+      }
     }
-    let value: unknown;
-    try {
-      value = spec.parse(raw);
-    } catch {
-      value = undefined;
-    }
-    if (value === undefined) {
-      values[key] = spec.default;
-      invalid.push({ key, raw, expects: spec.expects });
-    } else {
-      values[key] = value;
-    }
-    // A link edited by hand can give a setting twice: say which one the lesson used.
-    for (const extra of again)
-      if (extra !== raw) invalid.push({ key, raw: extra, expects: spec.expects, repeat: true });
   }
   return { values: values as Values<S>, invalid };
 }

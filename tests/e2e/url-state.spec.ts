@@ -74,11 +74,12 @@ for (const lesson of LESSONS) {
       expect((await sliderValues(page))[0]).toBe(moved[0]);
       await expect(page.locator('.notice-url')).not.toContainText(`Ignored ${key}=`);
 
-      // Given twice: the first counts, and the notice says so.
+      // Given twice: the first value that reads counts, and the notice names the other.
       await page.goto('about:blank');
-      await openLesson(page, lesson.id, { query: `${key}=${value}&${key}=abc` });
+      await openLesson(page, lesson.id, { query: `${key}=abc&${key}=${value}&${key}=${value}0` });
+      await expect(page.locator('.notice-url')).toContainText(`Ignored ${key}=abc: expected`);
       await expect(page.locator('.notice-url')).toContainText(
-        `Ignored ${key}=abc: ${key} is given earlier in this link, and only the first one counts`,
+        `Ignored ${key}=${value}0: this link already sets ${key}=${value}, which is used`,
       );
       expect((await sliderValues(page))[0]).toBe(moved[0]);
     });

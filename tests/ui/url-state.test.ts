@@ -177,14 +177,14 @@ describe('hash helpers', () => {
     expect(readParams(schema, parseHash(buildHash('slerp', params)).params).values).toEqual(values);
   });
 
-  it('uses the first of a parameter given twice, and reports the other with the fix', () => {
+  it('uses the first of a parameter given twice, and names the other with the one used', () => {
     const { values, invalid } = readParams(schema, new URLSearchParams('t=0.3&method=lerp&t=0.7'));
     expect(values).toEqual({ t: 0.3, method: 'lerp' });
     expect(invalid).toEqual([
-      { key: 't', raw: '0.7', expects: 'a number from 0 to 1', repeat: true },
+      { key: 't', raw: '0.7', expects: 'a number from 0 to 1', instead: '0.3' },
     ]);
     expect(describeInvalid(invalid[0]!)).toBe(
-      'Ignored t=0.7: t is given earlier in this link, and only the first one counts. Remove one of them',
+      'Ignored t=0.7: this link already sets t=0.3, which is used. Remove one of them',
     );
   });
 
@@ -194,13 +194,19 @@ describe('hash helpers', () => {
     expect(invalid).toEqual([]);
   });
 
-  it('reports a bad first value and a repeat of it separately', () => {
-    const { values, invalid } = readParams(schema, new URLSearchParams('t=abc&t=0.7'));
-    expect(values.t).toBe(0.5);
+  it('uses a later value when the first one given is bad, and names the bad one', () => {
+    const { values, invalid } = readParams(schema, new URLSearchParams('t=abc&t=0.7&t=0.9'));
+    expect(values.t).toBe(0.7);
     expect(invalid.map(describeInvalid)).toEqual([
       'Ignored t=abc: expected a number from 0 to 1',
-      'Ignored t=0.7: t is given earlier in this link, and only the first one counts. Remove one of them',
+      'Ignored t=0.9: this link already sets t=0.7, which is used. Remove one of them',
     ]);
+  });
+
+  it('takes the default when no value given reads', () => {
+    const { values, invalid } = readParams(schema, new URLSearchParams('t=abc&t=2'));
+    expect(values.t).toBe(0.5);
+    expect(invalid.map((p) => p.raw)).toEqual(['abc', '2']);
   });
 
   it('names a parameter the lesson does not know', () => {
