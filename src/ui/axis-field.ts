@@ -14,6 +14,8 @@ export interface AxisField {
   set(value: Vec3): void;
 }
 
+const RANGE = 'Keep each component between −100 and 100 (only the direction matters).';
+
 /** Parses `0, 0, 1`, `0 0 1` or `(0, 0, 1)`; returns an axis or the message to show. */
 export function parseAxis(text: string): { ok: true; value: Vec3 } | { ok: false; error: string } {
   const body = text
@@ -23,9 +25,11 @@ export function parseAxis(text: string): { ok: true; value: Vec3 } | { ok: false
   if (body === '')
     return { ok: false, error: 'Type three numbers for the axis, for example 0, 0, 1.' };
   const parts = body.split(/\s*[,;]\s*|\s+/).filter((p) => p !== '');
-  const nums = parts.map((p) =>
-    /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(p) ? Number(p) : Number.NaN,
-  );
+  const numeric = (p: string) => /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(p);
+  const nums = parts.map((p) => (numeric(p) ? Number(p) : Number.NaN));
+  // A number too large for a double is still a number: say what range to keep to.
+  const huge = parts.find((p, i) => numeric(p) && !Number.isFinite(nums[i]!));
+  if (huge !== undefined) return { ok: false, error: `“${huge}” is too large. ${RANGE}` };
   // A word first: "abc" is one part, and "you typed 1" would not say what is wrong with it.
   const bad = parts.find((_, i) => !Number.isFinite(nums[i]!));
   if (bad !== undefined)
@@ -40,17 +44,21 @@ export function parseAxis(text: string): { ok: true; value: Vec3 } | { ok: false
     };
   }
   const [x, y, z] = nums as [number, number, number];
-  if (Math.max(Math.abs(x), Math.abs(y), Math.abs(z)) > 100) {
-    return {
-      ok: false,
-      error: 'Keep each component between −100 and 100 (only the direction matters).',
-    };
-  }
+  const largest = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (largest > 100) return { ok: false, error: RANGE };
   if (x === 0 && y === 0 && z === 0) {
     return {
       ok: false,
       error:
         'The zero vector has no direction, so it cannot be an axis. Make one component non-zero.',
+    };
+  }
+  // The axis is shown, and kept in a link, to 4 decimals: smaller, it would read back as zero.
+  if (largest < 1e-4) {
+    return {
+      ok: false,
+      error:
+        'Every component is below 0.0001, which rounds to 0 in the link. Make the largest one at least 0.0001 (only the direction matters).',
     };
   }
   return { ok: true, value: { x, y, z } };

@@ -57,18 +57,24 @@ export function createQuatField(options: QuatFieldOptions): QuatField {
       );
       return;
     }
+    const max = options.maxPart;
+    const limit = max?.toLocaleString('en');
+    const range = `Keep each part between −${limit} and ${limit}, so that a link can hold it. Still using ${quatText(value, digits)}.`;
+    // Before parsing: 1e400 is too large for a double, and the parser would say "below 1e308",
+    // which is not this field's limit.
+    const numbers = text.match(/(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?/gi) ?? [];
+    if (max !== undefined && numbers.some((n) => !(Math.abs(Number(n)) <= max))) {
+      field.showMessage(range);
+      return;
+    }
     const parsed = parseQuaternion(text);
     if (!parsed.ok) {
       field.showMessage(`${parsed.error} Still using ${quatText(value, digits)}.`);
       return;
     }
     const { w, x, y, z } = parsed.value;
-    const max = options.maxPart;
     if (max !== undefined && Math.max(Math.abs(w), Math.abs(x), Math.abs(y), Math.abs(z)) > max) {
-      const limit = max.toLocaleString('en');
-      field.showMessage(
-        `Keep each part between −${limit} and ${limit}, so that a link can hold it. Still using ${quatText(value, digits)}.`,
-      );
+      field.showMessage(range);
       return;
     }
     const problem = options.validate?.(parsed.value) ?? null;

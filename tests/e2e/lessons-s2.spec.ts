@@ -189,6 +189,10 @@ test.describe('algebra lesson', () => {
     await expect(message).toContainText('between −1,000,000 and 1,000,000');
     await expect(shown).toHaveText(before);
     await expect(page.locator('.lesson-layout')).not.toContainText('Infinity');
+    // Too large even for a double: the same range, not the parser's "below 1e308".
+    await field.fill('1e400 + 2i');
+    await expect(message).toContainText('between −1,000,000 and 1,000,000');
+    await expect(message).not.toContainText('1e308');
     await field.fill('1 + 2i');
     await expect(field).not.toHaveAttribute('aria-invalid', 'true');
   });

@@ -20,4 +20,19 @@ describe('the axis field', () => {
     const lone = parseAxis('abc');
     expect(!lone.ok && lone.error).toContain('“abc” is not a number');
   });
+
+  it('calls a number too large for a double too large, not "not a number"', () => {
+    const huge = parseAxis('1e400, 0, 0');
+    expect(!huge.ok && huge.error).toBe(
+      '“1e400” is too large. Keep each component between −100 and 100 (only the direction matters).',
+    );
+    const big = parseAxis('101, 0, 0');
+    expect(!big.ok && big.error).toContain('between −100 and 100');
+  });
+
+  it('refuses an axis too small to survive the link’s 4 decimals, and keeps one that does', () => {
+    const tiny = parseAxis('1e-300, 0, 0');
+    expect(!tiny.ok && tiny.error).toContain('at least 0.0001');
+    expect(parseAxis('0.0001, 0, 0')).toEqual({ ok: true, value: { x: 0.0001, y: 0, z: 0 } });
+  });
 });
