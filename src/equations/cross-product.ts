@@ -19,6 +19,16 @@ export function asQuat(v: QuatLike): Quat {
 const PURE_NOTE =
   'Holds for pure quaternions only (a = 0); the general product is (a₁a₂ − v₁·v₂, a₁v₂ + a₂v₁ + v₁ × v₂).';
 
+/**
+ * The note for a pair with a scalar part: the equations are stated for pure quaternions, but a
+ * check can still hold (Eq 2 does while a₁a₂ = 0), so the note follows the check, not the inputs.
+ */
+function scalarNote(eq: string, holds: boolean, gained: string): string {
+  return holds
+    ? `q or r has a scalar part here, yet ${eq} still holds: ${gained} happens to be 0.`
+    : `q or r has a scalar part here, so ${eq}, stated for pure quaternions, fails: the product gains ${gained}.`;
+}
+
 function isPure(q: Quat): boolean {
   return q.w === 0;
 }
@@ -48,16 +58,17 @@ export function eq2(qIn: QuatLike, rIn: QuatLike): EquationView {
   const b = vectorPart(r);
   const rhs = a.x * b.x + a.y * b.y + a.z * b.z;
   const pureBoth = isPure(q) && isPure(r);
+  const check = checkResidual(Math.abs(lhs - rhs), Math.max(Math.abs(lhs), Math.abs(rhs)));
   return {
     id: 'eq2',
     label: 'Eq 2',
     title: 'Dot product from the quaternion product',
     symbolic: String.raw`-S(\mathbf{q}\mathbf{r}) = x_1 x_2 + y_1 y_2 + z_1 z_2`,
     substituted: String.raw`\begin{aligned} \mathbf{q}\mathbf{r} &= ${quatTex(qr)} \\ -S(\mathbf{q}\mathbf{r}) &= ${num(lhs)} \\ x_1 x_2 + y_1 y_2 + z_1 z_2 &= ${dotProducts(a, b)} = ${num(rhs)} \end{aligned}`,
-    check: checkResidual(Math.abs(lhs - rhs), Math.max(Math.abs(lhs), Math.abs(rhs))),
+    check,
     notes: pureBoth
       ? [PURE_NOTE]
-      : [PURE_NOTE, 'q or r has a scalar part here, so Eq 2 does not apply.'],
+      : [PURE_NOTE, scalarNote('Eq 2', check.status === 'holds', 'a₁a₂ in its scalar part')],
   };
 }
 
@@ -97,17 +108,18 @@ export function eq3(qIn: QuatLike, rIn: QuatLike): EquationView {
       bracketLine('x_1 y_2 - x_2 y_1', a.x, b.y, b.x, a.y),
       String.raw`\text{Eq 3 gives} &= (${num(bi)})\mathbf{i} - (${num(bj)})\mathbf{j} ${kSign} (${num(bk)})\mathbf{k} = ${pureTex(value)} \end{aligned}`,
     ].join(' \\\\ ');
+  const check = checkResidual(vecDistance(lhs, right), scale);
   const notes =
     isPure(q) && isPure(r)
       ? [PURE_NOTE]
-      : [PURE_NOTE, 'q or r has a scalar part here, so Eq 3 does not apply.'];
+      : [PURE_NOTE, scalarNote('Eq 3', check.status === 'holds', 'a₁v₂ + a₂v₁ in its vector part')];
   return {
     id: 'eq3',
     label: 'Eq 3',
     title: 'Cross product from the quaternion product',
     symbolic: symbolic('+'),
     substituted: lines('+', right),
-    check: checkResidual(vecDistance(lhs, right), scale),
+    check,
     notes,
     erratum: {
       id: 'E6',
@@ -136,15 +148,16 @@ export function eq4(qIn: QuatLike, rIn: QuatLike): EquationView {
   const c = cross(a, b);
   const rhs = quat(-d, c.x, c.y, c.z);
   const pureBoth = isPure(q) && isPure(r);
+  const check = checkResidual(quatDistance(qr, rhs), quatScale(qr, rhs));
   return {
     id: 'eq4',
     label: 'Eq 4',
     title: 'Quaternion product from dot and cross product',
     symbolic: String.raw`\mathbf{q}\mathbf{r} = -(\mathbf{q} \cdot \mathbf{r}) + (\mathbf{q} \times \mathbf{r})`,
     substituted: String.raw`\begin{aligned} \mathbf{q}\mathbf{r} &= ${quatTex(qr)} \\ -(\mathbf{q} \cdot \mathbf{r}) + (\mathbf{q} \times \mathbf{r}) &= -(${num(d)}) + (${pureTex(c)}) \\ &= ${quatTex(rhs)} \end{aligned}`,
-    check: checkResidual(quatDistance(qr, rhs), quatScale(qr, rhs)),
+    check,
     notes: pureBoth
       ? [PURE_NOTE]
-      : [PURE_NOTE, 'q or r has a scalar part here, so Eq 4 does not apply.'],
+      : [PURE_NOTE, scalarNote('Eq 4', check.status === 'holds', 'a₁a₂ + a₁v₂ + a₂v₁')],
   };
 }

@@ -110,7 +110,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     );
     addPanels(mult, () => [eq1View()]);
     const ijLine = para(
-      'The math module agrees: it computes $\\mathbf{i}\\mathbf{j}$ = ',
+      'Multiplying them out in the app gives the same: $\\mathbf{i}\\mathbf{j}$ = ',
       'al-live',
     );
     ijLine.append(liveIj, '.');

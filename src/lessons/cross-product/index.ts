@@ -190,7 +190,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const scalarHelp = document.createElement('p');
   scalarHelp.className = 'cp-help';
   scalarHelp.textContent =
-    'Eq 2, Eq 3 and Eq 4 assume a₁ = a₂ = 0. Give q or r a scalar part and watch their checks fail: the product gains a₁a₂ in its scalar part and a₁v₂ + a₂v₁ in its vector part.';
+    'Eq 2, Eq 3 and Eq 4 assume a₁ = a₂ = 0. Give q or r a scalar part and watch Eq 3 and Eq 4 fail: the product gains a₁v₂ + a₂v₁ in its vector part. Eq 2 fails only once both have one, when the scalar part gains a₁a₂.';
   const scalarSliders = (['a1', 'a2'] as const).map((key, i) =>
     createSlider({
       label: `a${SUB[i]} (scalar part of ${i === 0 ? 'q' : 'r'})`,

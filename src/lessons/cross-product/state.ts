@@ -77,8 +77,9 @@ export function geometry(s: CrossState): Geometry {
 export function degenerateNote(s: CrossState): string | null {
   const g = geometry(s);
   if (g.kind === 'zero') {
-    const name = g.which === 'both' ? 'q and r are' : `${g.which} is`;
-    return `${name} the zero vector, so q × r = 0 and the angle φ is undefined. Move a slider to give it a direction.`;
+    if (g.which === 'both')
+      return 'q and r are both the zero vector, so q × r = 0 and the angle φ is undefined. Move a slider of each to give them a direction.';
+    return `${g.which} is the zero vector, so q × r = 0 and the angle φ is undefined. Move a slider of ${g.which} to give it a direction.`;
   }
   if (g.kind === 'parallel') {
     const how = dot3(s.q, s.r) < 0 ? 'opposite' : 'parallel';

@@ -119,6 +119,21 @@ describe('cross-product panels', () => {
     expect(expanded.notes?.join(' ')).toMatch(/vector parts only/);
   });
 
+  it('says Eq 2 still holds with one scalar part, and that it fails with two, as its check shows', () => {
+    const one: CrossState = { ...DEFAULT_STATE, a1: 2.2, a2: 0 };
+    const eq2One = eq2View(one);
+    expect(eq2One.check.status).toBe('holds');
+    expect(eq2One.notes?.join(' ')).toMatch(/still holds/);
+    expect(eq2One.notes?.join(' ')).not.toMatch(/fails|does not apply/);
+    // Eq 3 and Eq 4 gain a₁v₂ in the vector part, so they fail with one scalar part already.
+    for (const view of [eq3View(one), eq4View(one)]) {
+      expect(view.check.status).toBe('fails');
+      expect(view.notes?.join(' ')).toMatch(/fails: the product gains/);
+    }
+    const both: CrossState = { ...DEFAULT_STATE, a1: 1.5, a2: -0.5 };
+    expect(eq2View(both).notes?.join(' ')).toMatch(/Eq 2, stated for pure quaternions, fails/);
+  });
+
   it('gives parallel vectors a zero cross product and an undefined u, never NaN', () => {
     const s = pureState([1, 0.5, 0.5], [2, 1, 1]);
     for (const view of panels(s)) {
