@@ -25,7 +25,7 @@ const PURE_NOTE =
  */
 function scalarNote(eq: string, holds: boolean, gained: string): string {
   return holds
-    ? `q or r has a scalar part here, yet ${eq} still holds: ${gained} happens to be 0.`
+    ? `q or r has a scalar part here, yet ${eq} still holds: what the product gains, ${gained}, is 0 here.`
     : `q or r has a scalar part here, so ${eq}, stated for pure quaternions, fails: the product gains ${gained}.`;
 }
 
