@@ -4,7 +4,7 @@
  * and read with the hint through `aria-describedby`).
  */
 import { uniqueId } from './controls';
-import './quat-field.css';
+import './text-field.css';
 
 export interface TextField {
   readonly element: HTMLElement;

@@ -3,16 +3,20 @@
  * degenerate keys, the MATLAB listing's iteration control, active switch and run, and the copy
  * buttons.
  */
-import type { Page } from '@playwright/test';
+import type { Locator, Page } from '@playwright/test';
 import { expect, openLesson, settledHash, test } from './fixtures';
 
-async function setRange(page: Page, testid: string, value: number): Promise<void> {
-  await page.getByTestId(testid).evaluate((el, v) => {
+/** Sets a range input as a drag would, without moving the focus. */
+async function setSlider(slider: Locator, value: number): Promise<void> {
+  await slider.evaluate((el, v) => {
     const input = el as HTMLInputElement;
     input.value = String(v);
     input.dispatchEvent(new Event('input', { bubbles: true }));
   }, value);
 }
+
+const setRange = (page: Page, testid: string, value: number): Promise<void> =>
+  setSlider(page.getByTestId(testid), value);
 
 const tValue = (page: Page) =>
   page.getByTestId('slerp-t').evaluate((el) => Number((el as HTMLInputElement).value));
@@ -131,11 +135,7 @@ test.describe('slerp lesson', () => {
     await expect(axis).toHaveAttribute('aria-invalid', 'true');
     // The field keeps the text and its message while the lesson redraws the keys' editors
     // around it (q₀'s angle moves with the focus still here).
-    await page.getByLabel('q₀ angle').evaluate((el) => {
-      const input = el as HTMLInputElement;
-      input.value = '60';
-      input.dispatchEvent(new Event('input', { bubbles: true }));
-    });
+    await setSlider(page.getByLabel('q₀ angle'), 60);
     await expect(axis).toBeFocused();
     await expect(axis).toHaveValue('abc');
     await expect(error).toBeVisible();
