@@ -1,8 +1,10 @@
 import { defineConfig } from 'vitest/config';
+import { lessonMarkdown } from './build/vite-plugin-lesson-markdown.ts';
 
 // Relative asset URLs (`base: './'`) so that dist/ works from any sub-path of a static host.
 export default defineConfig({
   base: './',
+  plugins: [lessonMarkdown()],
   build: {
     target: 'es2022',
     outDir: 'dist',

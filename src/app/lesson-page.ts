@@ -7,6 +7,7 @@ import type { LessonEntry, LessonModule, MountedLesson } from '../lessons/types'
 import type { Stage } from '../render/stage';
 import { createUrlState, describeInvalid, parseHash, type InvalidParam } from '../ui/url-state';
 import { showNotice, type Notice } from '../ui/notice';
+import { TEXT_READY_ATTRIBUTE } from '../equations/lesson-text';
 import { el, setMeta, SITE } from './dom';
 import { embedSnippet, fullLessonHref } from './router';
 
@@ -189,8 +190,17 @@ export function mountLessonPage(
   const stageModule = import('../render/stage');
   // The render worker's script loads alongside the lesson's (a failure shows up just below).
   stageModule.then((m) => m.prewarmRenderWorker()).catch(() => undefined);
-  const ready = Promise.all([entry.load(), stageModule])
-    .then(([lesson, stageModule]: [LessonModule, typeof import('../render/stage')]) => {
+  // The reading column's chunk is small and needs neither three.js nor KaTeX's JS: it is drawn
+  // as soon as it arrives, while the lesson's code and the 3D view are still on their way.
+  const textReady = embed
+    ? Promise.resolve()
+    : entry.text().then(({ default: lessonText }) => {
+        if (disposed || !lessonText.html) return;
+        text.innerHTML = lessonText.html;
+        text.setAttribute(TEXT_READY_ATTRIBUTE, entry.id);
+      });
+  const ready = Promise.all([entry.load(), stageModule, textReady])
+    .then(([lesson, stageModule]: [LessonModule, typeof import('../render/stage'), void]) => {
       if (disposed) return;
       loading.remove();
       stage = stageModule.createStage(figure);

@@ -56,3 +56,5 @@ export {
 } from './errata';
 export { ERRATA_COUNTS } from './errata-counts';
 export type { Imaginary } from './forms';
+export type { LessonMarkdown, LessonParts, LessonTextIds } from './lesson-text';
+export { PLACEHOLDER_ATTRIBUTE } from './lesson-text';

@@ -28,6 +28,7 @@ export const lessons: readonly LessonEntry[] = [
         `<text x="66" y="96" font-size="16" font-style="italic" fill="#1f77b4" stroke="none">k</text>`,
     ),
     load: () => import('./algebra/index'),
+    text: () => import('./algebra/lesson.md'),
   },
   {
     id: 'cross-product',
@@ -44,6 +45,7 @@ export const lessons: readonly LessonEntry[] = [
         `<text x="76" y="30" font-size="13" fill="#333" stroke="none">u × v</text>`,
     ),
     load: () => import('./cross-product/index'),
+    text: () => import('./cross-product/lesson.md'),
   },
   {
     id: 'rotation-proof',
@@ -61,6 +63,7 @@ export const lessons: readonly LessonEntry[] = [
         `<text x="118" y="90" font-size="13" fill="#333" stroke="none">2θ</text>`,
     ),
     load: () => import('./rotation-proof/index'),
+    text: () => import('./rotation-proof/lesson.md'),
   },
   {
     id: 'euler-matrices',
@@ -82,6 +85,7 @@ export const lessons: readonly LessonEntry[] = [
           .join(''),
     ),
     load: () => import('./euler-matrices/index'),
+    text: () => import('./euler-matrices/lesson.md'),
   },
   {
     id: 'gimbal',
@@ -95,6 +99,7 @@ export const lessons: readonly LessonEntry[] = [
         `<ellipse cx="80" cy="50" rx="10" ry="26" stroke="#1f77b4" stroke-width="4"/>`,
     ),
     load: () => import('./gimbal/index'),
+    text: () => import('./gimbal/lesson.md'),
   },
   {
     id: 'slerp',
@@ -118,6 +123,7 @@ export const lessons: readonly LessonEntry[] = [
           .join(''),
     ),
     load: () => import('./slerp/index'),
+    text: () => import('./slerp/lesson.md'),
   },
 ];
 

@@ -5,6 +5,7 @@
  */
 import type { Stage } from '../render/stage';
 import type { UrlState } from '../ui/url-state';
+import type { LessonMarkdown } from '../equations/lesson-text';
 
 /** The DOM slots the shell lays out for a lesson (reading column, sticky figure, controls). */
 export interface LessonSlots {
@@ -51,4 +52,9 @@ export interface LessonEntry {
   readonly preview: string;
   /** Lazily imports the lesson so the home page downloads neither three.js nor KaTeX. */
   readonly load: () => Promise<LessonModule>;
+  /**
+   * Lazily imports the lesson's reading column, `lesson.md` pre-rendered by the build: a small
+   * chunk with KaTeX's CSS and no JS of KaTeX or three.js, shown as soon as it arrives.
+   */
+  readonly text: () => Promise<{ default: LessonMarkdown }>;
 }

@@ -6,23 +6,10 @@
  */
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
-import { PUNCT_CLASS } from './math-text';
+import { KATEX_OPTIONS } from './katex-options';
 
-/**
- * KaTeX options shared by every render. `trust` admits only `\htmlData`, which the equation panel
- * uses to tag live numbers so that it can update them in place, and `\htmlClass{math-punct}`,
- * which marks prose punctuation bound to a formula (./math-text); `strict` silences the warning
- * that these are HTML extensions, and keeps every other warning.
- */
-const BASE = {
-  output: 'htmlAndMathml',
-  throwOnError: false,
-  errorColor: '#D55E00',
-  trust: (context: { command: string; class?: string }) =>
-    context.command === '\\htmlData' ||
-    (context.command === '\\htmlClass' && context.class === PUNCT_CLASS),
-  strict: (errorCode: string) => (errorCode === 'htmlExtension' ? 'ignore' : 'warn'),
-} as const;
+/** Every render's options; errors show in vermillion rather than throwing. */
+const BASE = { ...KATEX_OPTIONS, throwOnError: false } as const;
 
 /** Renders TeX to an HTML string (display style unless `inline`). Never throws: errors show in vermillion. */
 export function renderTex(tex: string, options: { inline?: boolean } = {}): string {

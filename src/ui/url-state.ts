@@ -323,6 +323,11 @@ export function readParams<S extends Schema>(
   return { values: values as Values<S>, invalid };
 }
 
+/** The values a link with none of the schema's params gives: every default. */
+export function defaultsOf<S extends Schema>(schema: S): Values<S> {
+  return readParams(schema, new URLSearchParams()).values;
+}
+
 function same(a: unknown, b: unknown, format: (v: unknown) => string): boolean {
   return Object.is(a, b) || format(a) === format(b);
 }

@@ -14,8 +14,9 @@ import {
 } from '../../ui/controls';
 import { mountEquationPanels, type EquationPanels } from '../../ui/equation-panel';
 import type { LessonContext, MountedLesson } from '../types';
-import { keyPanels, textPanels } from './equations';
-import { heading, para, section } from '../../ui/prose';
+import { keyPanels } from './equations';
+import { mountLessonText } from '../../ui/lesson-text';
+import { parts } from './parts';
 import { createGimbalScene } from './scene';
 import {
   DEG,
@@ -40,7 +41,7 @@ const DEMO_PERIOD = 4;
 const DEMO_AMPLITUDE = 30 * DEG;
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
-  const { stage, slots, url, embed } = context;
+  const { stage, slots, url } = context;
   let state: GimbalState = url.read(schema);
   const groups: EquationPanels<GimbalState>[] = [];
   const cleanups: (() => void)[] = [];
@@ -48,59 +49,8 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   stage.setView([4.7, 3.3, 2.7]);
   const scene = createGimbalScene(stage);
 
-  // ---------------------------------------------------------------- the reading column
-  if (!embed) {
-    const s41 = section(
-      'lesson-part',
-      heading(2, '4.1 Aeronautics & quaternions', 's41'),
-      para(
-        'An airplane has an inertial frame that must be matched to its body frame. The usual convention is roll, pitch and yaw, which are simply Euler angles: here α (roll) about x, β (pitch) about y and γ (yaw) about z.',
-      ),
-      para(
-        'Rotations in 3D can be thought of as a three-gimbal system, where a gimbal is “a pivoted support that allows the rotation of an object about a single axis”. The figure is a 3-axis gimbal: the red outer ring turns about x on a fixed stand, the green middle ring turns inside it about its y′, and the blue inner ring turns inside that about its z″, carrying the airplane. Each ring carries the next, so the airplane’s rotation is the product of the three.',
-      ),
-      para(
-        'In a 3-axis configuration the gimbal has three degrees of freedom. But the rings can end up in the same plane, and then a degree of freedom is lost: turn β to 90° and the blue inner axle lies along the red outer one. Now roll and yaw are applied about the same axis, and no ring can turn the airplane about the purple “lost” axis. The only way out of gimbal lock is to turn the middle ring first.',
-      ),
-      para('Here is the rotation matrix for the angles $(\\alpha, \\beta, \\gamma)$:'),
-    );
-    const rHost = document.createElement('div');
-    s41.append(rHost);
-    groups.push(
-      mountEquationPanels(rHost, (s: GimbalState) => textPanels(s).slice(0, 1), state, { url }),
-    );
-    s41.append(
-      para(
-        'Let us take $\\beta = \\frac{\\pi}{2}$, so that $\\cos\\beta = 0$ and $\\sin\\beta = 1$. Using the identities $\\sin\\alpha\\cos\\gamma + \\cos\\alpha\\sin\\gamma = \\sin(\\alpha + \\gamma)$ and $\\cos\\alpha\\cos\\gamma - \\sin\\alpha\\sin\\gamma = \\cos(\\alpha + \\gamma)$, the matrix simplifies:',
-      ),
-    );
-    const lockHost = document.createElement('div');
-    s41.append(lockHost);
-    groups.push(
-      mountEquationPanels(lockHost, (s: GimbalState) => textPanels(s).slice(1, 2), state, { url }),
-    );
-    s41.append(
-      para(
-        'Clearly, changing α or γ has the same effect: only their sum appears. The gimbal is, in effect, “locked”. To get out, β must be turned first.',
-      ),
-      heading(3, 'Is it the matrix, or the angles?'),
-      para(
-        'The paper calls this “a problem inherent to Euler angles and their use in rotation matrices, but [one that] does not affect quaternions”. The matrix above is a perfectly good rotation, though: what fails at β = 90° is the map from three angles to it, which stops being one-to-one. The same is true of the quaternion: it describes the locked orientation without trouble, and converting it back to angles is exactly where the lock reappears.',
-      ),
-    );
-    const qHost = document.createElement('div');
-    s41.append(qHost);
-    groups.push(
-      mountEquationPanels(qHost, (s: GimbalState) => textPanels(s).slice(2), state, { url }),
-    );
-    s41.append(
-      para(
-        'Press “Turn about the lost axis” under the figure: the airplane turns smoothly about the purple axis (a quaternion does that with no effort), and the sliders show what the gimbal’s motors would have to do to follow it. Near lock, a small turn of the airplane needs a huge, fast swing of the outer and inner rings.',
-      ),
-    );
-    slots.text.append(s41);
-    cleanups.push(() => s41.remove());
-  }
+  // The reading column is lesson.md; its panels follow the same state as the figure.
+  const text = mountLessonText(slots.text, parts, state, { url });
 
   // ---------------------------------------------------------------- controls under the scene
   const sliderFor = (key: 'alpha' | 'beta' | 'gamma', label: string): Slider =>
@@ -258,18 +208,19 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       gamma: state.gamma * DEG,
       lostAxis: demoAxis ?? (near ? lostAxisOf(state) : null),
     });
+    text.update(state);
     for (const group of groups) group.update(state);
     meter.value = distance;
     meterValue.textContent = degreesText(distance);
     meterBox.dataset.state = locked ? 'locked' : near ? 'near' : 'free';
-    const text = stop
+    const status = stop
       ? `The rings have swung α through ${degreesText(swing.alpha, 0)} and γ through ${degreesText(swing.gamma, 0)} to follow a 60° turn.`
       : locked
         ? 'Locked: α and γ now turn the airplane about the same axis.'
         : near
           ? 'Close to lock: the inner and outer axles are almost lined up.'
           : 'Free: the three rings turn the airplane about three different axes.';
-    if (meterText.textContent !== text) meterText.textContent = text;
+    if (meterText.textContent !== status) meterText.textContent = status;
     stage.describe(
       `A 3-axis gimbal: the red outer ring at α = ${degreesText(state.alpha)}, the green middle ring at β = ${degreesText(state.beta)}, the blue inner ring at γ = ${degreesText(state.gamma)}, holding an airplane. ${locked ? 'The gimbal is locked: the inner and outer axles are aligned.' : `${degreesText(distance)} from gimbal lock.`}`,
     );
@@ -286,6 +237,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     dispose() {
       stop?.();
       stop = null;
+      text.dispose();
       for (const group of groups) group.dispose();
       scene.dispose();
       for (const cleanup of cleanups) cleanup();
