@@ -19,6 +19,8 @@ const origin = `http://127.0.0.1:${port}`;
 export default defineConfig({
   testDir: 'tests/e2e',
   testMatch: '**/*.spec.ts',
+  // A second run side by side (QL_OUT_DIR) keeps its own results folder.
+  outputDir: process.env.QL_OUT_DIR ? `test-results-${process.env.QL_OUT_DIR}` : 'test-results',
   fullyParallel: false,
   workers: Number(process.env.E2E_WORKERS ?? 1),
   // Generous: the suite shares a 2-core machine with builds and other test runs.
@@ -35,7 +37,7 @@ export default defineConfig({
     trace: 'off',
   },
   webServer: {
-    command: `npm run build && node tests/e2e/server.mjs ${port}`,
+    command: `npm run build && node tests/e2e/server.mjs ${port} ${process.env.QL_OUT_DIR ?? 'dist'}`,
     url: `${origin}/course/quaternions/`,
     reuseExistingServer: process.env.CI !== 'true' && process.env.E2E_REUSE === '1',
     timeout: 180_000,

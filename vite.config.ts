@@ -7,7 +7,8 @@ export default defineConfig({
   plugins: [lessonMarkdown()],
   build: {
     target: 'es2022',
-    outDir: 'dist',
+    // QL_OUT_DIR lets two builds run side by side (the browser tests serve the same folder).
+    outDir: process.env.QL_OUT_DIR ?? 'dist',
     assetsInlineLimit: 0,
     chunkSizeWarningLimit: 800,
   },

@@ -23,6 +23,7 @@ import { visit } from 'unist-util-visit';
 import type { EquationView } from '../src/equations/types';
 import type { LessonMarkdown, LessonParts, LessonTextIds } from '../src/equations/lesson-text';
 import { PLACEHOLDER_ATTRIBUTE } from '../src/equations/lesson-text';
+import { ERRATA } from '../src/equations/errata';
 import { KATEX_OPTIONS } from '../src/ui/katex-options';
 import { InlineTex, bindPunctuation, punctuatedTex } from '../src/ui/math-text';
 
@@ -55,7 +56,8 @@ interface Point {
   readonly offset?: number;
 }
 
-const DIRECTIVES = '::panels{build=…}, ::controls{id=…}, ::figure{id=…} and :live[…]';
+const DIRECTIVES =
+  '::panels{build=…}, ::controls{id=…}, ::figure{id=…}, :live[…] and :::correction{erratum=…}';
 
 type Directive = MdParent & {
   type: 'containerDirective' | 'leafDirective' | 'textDirective';
@@ -236,6 +238,27 @@ export async function compileLessonMarkdown(
           data.hName = 'span';
           data.hProperties = { className: ['live'], [PLACEHOLDER_ATTRIBUTE.live]: id };
           data.hChildren = [{ type: 'text', value: parts.live[id]!(parts.defaults) }];
+          return;
+        }
+        case 'correction': {
+          // A box that corrects the paper: `:::correction{erratum=E14}` … `:::`.
+          if (node.type !== 'containerDirective')
+            fail(
+              at,
+              'write a correction as a block: `:::correction{erratum=E…}`, its text, then `:::`',
+            );
+          const erratum = attrs.erratum;
+          const known = ERRATA.map((e) => e.id);
+          if (erratum && !known.includes(erratum))
+            fail(
+              at,
+              `:::correction{erratum=${erratum}} names no entry of ERRATA.md: use one of ${known.join(', ')}`,
+            );
+          data.hName = 'aside';
+          data.hProperties = {
+            className: ['lesson-correction'],
+            ...(erratum ? { 'data-erratum': erratum } : {}),
+          };
           return;
         }
         default:

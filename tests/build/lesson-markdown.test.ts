@@ -89,6 +89,18 @@ describe('lesson Markdown', () => {
     expect(out.html).toContain('<span class="live" data-live="norm">|q| = 2</span>');
   });
 
+  it('boxes a :::correction of the paper, and refuses an erratum id that ERRATA.md lacks', async () => {
+    const { html } = await compile(
+      ':::correction{erratum=E14}\n**Correction (E14).** It cannot.\n:::',
+    );
+    expect(html).toMatch(
+      /<aside class="lesson-correction" data-erratum="E14"><p><strong>Correction \(E14\)\.<\/strong> It cannot\.<\/p>\s*<\/aside>/,
+    );
+    expect((await failure(':::correction{erratum=E99}\nNo.\n:::')).message).toMatch(
+      /names no entry of ERRATA.md/,
+    );
+  });
+
   it('cuts the text into a section per ## heading, with the heading’s {#id}', async () => {
     const { html } = await compile('## One {#first}\n\nA.\n\n### Sub\n\nB.\n\n## Two\n\nC.');
     expect(html.match(/<section class="lesson-part">/g)).toHaveLength(2);
