@@ -1,0 +1,150 @@
+/**
+ * The gimbal's controls under the figure: one slider per ring, the lock and demo switches, Reset,
+ * and the meter that says how far the rings are from gimbal lock.
+ */
+import {
+  controlRow,
+  createButton,
+  createSlider,
+  createToggle,
+  type Slider,
+  type Toggle,
+} from '../../ui/controls';
+import { DEG, LOCKED_BELOW, NEAR_BELOW, type GimbalState } from './state';
+
+export const degreesText = (v: number, digits = 1): string =>
+  `${Number(v.toFixed(digits))}°`.replace(/^-/, '\u2212');
+const angleFormat = (v: number): string =>
+  `${degreesText(v)} (${(v * DEG).toFixed(3).replace(/^-/, '\u2212')} rad)`;
+
+/** What the lock meter reads for a distance from lock, in degrees. */
+export type LockState = 'free' | 'near' | 'locked';
+export const lockStateOf = (distance: number): LockState =>
+  distance < LOCKED_BELOW ? 'locked' : distance < NEAR_BELOW ? 'near' : 'free';
+
+export interface GimbalControls {
+  readonly elements: readonly HTMLElement[];
+  readonly demoToggle: Toggle;
+  /** Shows `state` in the sliders and the lock switch. */
+  sync(state: GimbalState): void;
+  /** Shows the distance from lock, in degrees, and the sentence under the meter. */
+  meter(distance: number, text: string): void;
+  dispose(): void;
+}
+
+export interface GimbalControlHandlers {
+  /** A control changed the angles (the demo, if running, has already stopped). */
+  readonly set: (patch: Partial<GimbalState>) => void;
+  readonly startDemo: () => void;
+  readonly stopDemo: () => void;
+  /** The current state, for the lock switch's memory of β. */
+  readonly state: () => GimbalState;
+}
+
+export function createGimbalControls(
+  initial: GimbalState,
+  on: GimbalControlHandlers,
+): GimbalControls {
+  const sliderFor = (key: 'alpha' | 'beta' | 'gamma', label: string, ring: string): Slider => {
+    const slider = createSlider({
+      label,
+      min: -180,
+      max: 180,
+      step: 1,
+      value: initial[key],
+      format: angleFormat,
+      onInput: (value) => {
+        on.stopDemo();
+        on.set({ [key]: value });
+      },
+    });
+    slider.element.classList.add(ring);
+    return slider;
+  };
+  const sliders = {
+    alpha: sliderFor('alpha', 'α: outer ring about x (roll)', 'ring-outer'),
+    beta: sliderFor('beta', 'β: middle ring about y′ (pitch)', 'ring-middle'),
+    gamma: sliderFor('gamma', 'γ: inner ring about z″ (yaw)', 'ring-inner'),
+  };
+
+  let unlockBeta = initial.beta === 90 ? 30 : initial.beta;
+  const lockToggle = createToggle({
+    label: 'Lock: β = 90°',
+    pressed: initial.beta === 90,
+    onChange: (pressed) => {
+      on.stopDemo();
+      if (pressed) {
+        unlockBeta = on.state().beta;
+        on.set({ beta: 90 });
+      } else {
+        on.set({ beta: unlockBeta === 90 ? 30 : unlockBeta });
+      }
+    },
+  });
+  const demoToggle = createToggle({
+    label: 'Turn about the lost axis',
+    pressed: false,
+    onChange: (pressed) => (pressed ? on.startDemo() : on.stopDemo()),
+  });
+  demoToggle.element.setAttribute('aria-describedby', 'gimbal-demo-hint');
+  const resetButton = createButton('Reset', () => {
+    on.stopDemo();
+    on.set({ alpha: 20, beta: 30, gamma: 40 });
+  });
+
+  const meterBox = document.createElement('div');
+  meterBox.className = 'lock-meter';
+  const meterLabel = document.createElement('label');
+  meterLabel.htmlFor = 'gimbal-lock-meter';
+  meterLabel.textContent = 'Distance from gimbal lock';
+  const meterValue = document.createElement('span');
+  meterValue.className = 'lock-meter-value';
+  const meterHead = document.createElement('div');
+  meterHead.className = 'control-head';
+  meterHead.append(meterLabel, meterValue);
+  const meter = document.createElement('meter');
+  meter.id = 'gimbal-lock-meter';
+  meter.min = 0;
+  meter.max = 90;
+  meter.low = NEAR_BELOW;
+  meter.high = NEAR_BELOW + 0.01;
+  meter.optimum = 90;
+  const meterText = document.createElement('p');
+  meterText.className = 'lock-meter-text';
+  meterText.setAttribute('aria-live', 'polite');
+  meterBox.append(meterHead, meter, meterText);
+
+  const demoHint = document.createElement('p');
+  demoHint.id = 'gimbal-demo-hint';
+  demoHint.className = 'lesson-status';
+  demoHint.textContent =
+    'Turns the airplane 30° each way about the lost axis and shows the ring angles that follow it.';
+
+  const elements = [
+    sliders.alpha.element,
+    sliders.beta.element,
+    sliders.gamma.element,
+    controlRow(lockToggle.element, demoToggle.element, resetButton),
+    demoHint,
+    meterBox,
+  ];
+  return {
+    elements,
+    demoToggle,
+    sync(state) {
+      sliders.alpha.set(state.alpha);
+      sliders.beta.set(state.beta);
+      sliders.gamma.set(state.gamma);
+      lockToggle.set(state.beta === 90);
+    },
+    meter(distance, text) {
+      meter.value = distance;
+      meterValue.textContent = degreesText(distance);
+      meterBox.dataset.state = lockStateOf(distance);
+      if (meterText.textContent !== text) meterText.textContent = text;
+    },
+    dispose() {
+      for (const element of elements) element.remove();
+    },
+  };
+}

@@ -1,0 +1,70 @@
+/**
+ * "Turn about the lost axis": the airplane turns 30° each way about the axis that the locked
+ * rings cannot reach, as a quaternion would turn it, and the rings follow as well as they can.
+ * Near lock, following a small turn takes a huge swing of the outer and inner rings.
+ */
+import { fromAxisAngle, multiply } from '../../math';
+import type { Quat, Vec3 } from '../../math';
+import type { Stage } from '../../render/stage';
+import { DEG, followAngles, lostAxisOf, orientationOf, type GimbalState } from './state';
+
+/** One turn there and back every 4 s, 30° each way. */
+const DEMO_PERIOD = 4;
+const DEMO_AMPLITUDE = 30 * DEG;
+
+export interface LostAxisDemo {
+  start(from: GimbalState): void;
+  /** Stops a running demo; false if none was running. */
+  stop(): boolean;
+  readonly running: boolean;
+  /** How far the outer (α) and inner (γ) rings have swung so far, in degrees. */
+  readonly swing: { readonly alpha: number; readonly gamma: number };
+}
+
+/** `step` receives each frame's ring angles and the axis the airplane turns about. */
+export function createLostAxisDemo(
+  stage: Stage,
+  step: (angles: GimbalState, axis: Vec3) => void,
+): LostAxisDemo {
+  let stop: (() => void) | null = null;
+  let swing = { alpha: 0, gamma: 0 };
+  return {
+    start(from) {
+      stop?.();
+      const q0: Quat = orientationOf(from);
+      const n = lostAxisOf(from);
+      let t = 0;
+      let prev: [number, number, number] = [from.alpha, from.beta, from.gamma];
+      let lo = { alpha: from.alpha, gamma: from.gamma };
+      let hi = { ...lo };
+      swing = { alpha: 0, gamma: 0 };
+      stop = stage.animate((dt) => {
+        t += dt;
+        const phi = DEMO_AMPLITUDE * Math.sin((2 * Math.PI * t) / DEMO_PERIOD);
+        const next = followAngles(multiply(fromAxisAngle(n, phi), q0), prev);
+        // Unwrap so the swing counts the rings' real travel, not a jump at ±180°.
+        const unwrap = (a: number, b: number) => b + ((((a - b + 180) % 360) + 360) % 360) - 180;
+        const alpha = unwrap(next[0], prev[0]);
+        const gamma = unwrap(next[2], prev[2]);
+        lo = { alpha: Math.min(lo.alpha, alpha), gamma: Math.min(lo.gamma, gamma) };
+        hi = { alpha: Math.max(hi.alpha, alpha), gamma: Math.max(hi.gamma, gamma) };
+        swing = { alpha: hi.alpha - lo.alpha, gamma: hi.gamma - lo.gamma };
+        prev = [alpha, next[1], gamma];
+        step({ alpha: next[0], beta: next[1], gamma: next[2] }, n);
+        return true;
+      });
+    },
+    stop() {
+      if (!stop) return false;
+      stop();
+      stop = null;
+      return true;
+    },
+    get running() {
+      return stop !== null;
+    },
+    get swing() {
+      return swing;
+    },
+  };
+}
