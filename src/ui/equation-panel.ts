@@ -584,9 +584,11 @@ export function createEquationPanel(
   const symbolicButton = toggleButton('Symbolic', mode === 'symbolic');
   const numbersButton = toggleButton('Numbers', mode === 'substituted');
   modeGroup.append(symbolicButton, numbersButton);
-  const copyButton = make('button', 'eqp-copy', 'Copy TeX');
+  // The accessible name starts with the visible text (WCAG 2.5.3): "Copy TeX of Eq 5".
+  const copyButton = make('button', 'eqp-copy');
   copyButton.type = 'button';
-  copyButton.setAttribute('aria-label', `Copy the TeX of ${view.label}`);
+  const copyLabel = make('span', '', 'Copy TeX');
+  copyButton.append(copyLabel, make('span', 'eqp-sr', ` of ${view.label}`));
   tools.append(modeGroup, copyButton);
   head.append(label, ' ', title, printedBadge, tools);
 
@@ -746,13 +748,13 @@ export function createEquationPanel(
   copyButton.addEventListener('click', () => {
     const tex = texNow();
     const done = (ok: boolean) => {
-      copyButton.textContent = ok ? 'Copied ✓' : 'Copy failed';
+      copyLabel.textContent = ok ? 'Copied ✓' : 'Copy failed';
       status.textContent = ok
         ? `TeX of ${view.label} copied`
         : 'Could not copy: your browser blocked the clipboard';
       if (copyTimer !== null) clearTimeout(copyTimer);
       copyTimer = setTimeout(() => {
-        copyButton.textContent = 'Copy TeX';
+        copyLabel.textContent = 'Copy TeX';
         copyTimer = null;
       }, 1500);
     };

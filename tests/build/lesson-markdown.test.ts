@@ -118,12 +118,12 @@ describe('lesson Markdown', () => {
 
   it('fails on a TeX error inside a panel’s symbolic form, at the directive’s line', async () => {
     const broken: CompileParts = { ...parts, panels: { bad: () => [view('x', '\\frac{')] } };
-    const error = await compileLessonMarkdown('Text.\n\n::panels{build=bad}', {
+    const error: unknown = await compileLessonMarkdown('Text.\n\n::panels{build=bad}', {
       file: 'f.md',
       parts: broken,
-    }).catch((e: unknown) => e as LessonMarkdownError);
+    }).catch((e: unknown) => e);
     expect(error).toBeInstanceOf(LessonMarkdownError);
-    expect(error.line).toBe(3);
+    expect((error as LessonMarkdownError).line).toBe(3);
   });
 
   it('fails on a panel group, control, figure or live value that parts.ts does not declare', async () => {

@@ -265,10 +265,8 @@ test.describe('equation panels', () => {
       'true',
     );
     await expect(panel.locator('.eqp-math .katex-html')).toContainText('(y1z2−y2z1)');
-    await panel.getByRole('button', { name: /Copy the TeX of Eq 3/ }).click();
-    await expect(panel.getByRole('button', { name: /Copy the TeX of Eq 3/ })).toHaveText(
-      'Copied ✓',
-    );
+    await panel.getByRole('button', { name: 'Copy TeX of Eq 3' }).click();
+    await expect(panel.locator('.eqp-copy')).toHaveText(/^Copied ✓/);
     const copied = await page.evaluate(() => navigator.clipboard.readText());
     expect(copied).toContain('V(\\mathbf{q}\\mathbf{r}) = (y_1 z_2 - y_2 z_1)\\mathbf{i}');
     expect(copied).not.toContain('htmlData');
