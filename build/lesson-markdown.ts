@@ -41,7 +41,9 @@ export class LessonMarkdownError extends Error {
 }
 
 /** The ids a lesson declares, with what the build pre-renders for each (see LessonParts). */
-export type CompileParts = LessonParts<unknown>;
+// `any`: the build never looks into a state, it hands `defaults` back to the lesson's builders.
+// eslint-disable-next-line @typescript-eslint/no-explicit-any
+export type CompileParts = LessonParts<any>;
 
 export interface CompileOptions {
   /** The file's path, for messages. */
