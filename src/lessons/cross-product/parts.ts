@@ -1,7 +1,18 @@
+/** What `lesson.md` may name (see src/equations/lesson-text.ts): §2.2's five panel groups. */
 import type { LessonParts } from '../../equations';
-export const parts: LessonParts<unknown> = {
-  defaults: {},
-  panels: {},
+import { defaultsOf } from '../../ui/url-state';
+import { eq2View, eq3View, eq4View, expandedProduct, geometricForms } from './equations';
+import { schema, type CrossState } from './state';
+
+export const parts: LessonParts<CrossState> = {
+  defaults: defaultsOf(schema),
+  panels: {
+    product: (s) => [expandedProduct(s)],
+    eq2: (s) => [eq2View(s)],
+    eq3: (s) => [eq3View(s)],
+    geometric: (s) => [geometricForms(s)],
+    eq4: (s) => [eq4View(s)],
+  },
   live: {},
   controls: [],
   figures: [],
