@@ -1,8 +1,24 @@
+/**
+ * What `lesson.md` may name (see src/equations/lesson-text.ts): §3.1's two groups of panels with
+ * their inline controls and the paper's 180° example, §3.2's proper Euler panels and §3.3's
+ * comparison.
+ */
 import type { LessonParts } from '../../equations';
-export const parts: LessonParts<unknown> = {
-  defaults: {},
-  panels: {},
+import { defaultsOf } from '../../ui/url-state';
+import { axisAnglePanels, axisPanels, comparisonPanels, properEulerPanels } from './equations';
+import { schema, type EulerState } from './state';
+
+export const parts: LessonParts<EulerState> = {
+  defaults: defaultsOf(schema),
+  panels: {
+    matrices: axisPanels,
+    'axis-angle': axisAnglePanels,
+    'proper-euler': properEulerPanels,
+    comparison: comparisonPanels,
+  },
   live: {},
-  controls: [],
-  figures: [],
+  /** §3.1: θ for R_x, R_y, R_z; α and β for the axis–angle quaternion. */
+  controls: ['matrices', 'axis-angle'],
+  /** §3.1: the paper's 180° example, a static display with its check. */
+  figures: ['example180'],
 };
