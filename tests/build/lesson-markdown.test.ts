@@ -171,5 +171,6 @@ describe('every lesson’s lesson.md', () => {
     expect(new Set(out.controls)).toEqual(new Set(lessonParts.controls));
     expect(new Set(out.figures)).toEqual(new Set(lessonParts.figures));
     expect(out.html.length).toBeGreaterThan(200);
-  });
+    // A build step: algebra renders 72 formulas, which takes seconds on a busy 2-core machine.
+  }, 30_000);
 });

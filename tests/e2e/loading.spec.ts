@@ -12,13 +12,23 @@ for (const lesson of LESSONS) {
   test(`${lesson.id}: its first paragraph, with its formulas, shows before three.js and KaTeX’s JS have downloaded`, async ({
     page,
   }) => {
-    // When the first paragraph of the text first had a box on screen (performance.now()).
+    // When the first paragraph of the text first had a box on screen (performance.now()), and
+    // what the page showed at that moment: read then, not later, when a busy machine may have
+    // let the held scripts through.
     await page.addInitScript(() => {
-      const w = window as unknown as { __firstText?: number };
+      const w = window as unknown as { __firstText?: number; __atFirstText?: unknown };
       const look = (): void => {
         const p = document.querySelector('.lesson-text .lesson-part p');
-        if (w.__firstText === undefined && p && p.getBoundingClientRect().height > 0)
-          w.__firstText = performance.now();
+        if (w.__firstText !== undefined || !p || p.getBoundingClientRect().height === 0) return;
+        w.__firstText = performance.now();
+        const shown = (selector: string) =>
+          (document.querySelector(selector)?.getBoundingClientRect().height ?? 0) > 0;
+        w.__atFirstText = {
+          mounted: document.querySelector('article[data-ready]') !== null,
+          figureWaits: shown('.lesson-figure .stage-loading'),
+          formula: shown('.lesson-text .katex-html'),
+          preview: shown('.lesson-text .eqp-preview'),
+        };
       };
       new MutationObserver(look).observe(document, { childList: true, subtree: true });
     });
@@ -37,15 +47,16 @@ for (const lesson of LESSONS) {
 
     await page.goto(`./#/${lesson.id}`);
     await expect(page.locator('.lesson-text .lesson-part p').first()).toBeVisible();
-    // The three.js chunks are still on their way: the lesson has not mounted, the figure waits.
-    await expect(page.locator(`article[data-lesson="${lesson.id}"]`)).not.toHaveAttribute(
-      'data-ready',
-      /./,
-    );
-    await expect(page.locator('.lesson-figure .stage-loading')).toBeVisible();
-    // The prose's formulas are already drawn, and the panels show their symbolic forms.
-    await expect(page.locator('.lesson-text .katex-html').first()).toBeVisible();
-    await expect(page.locator('.lesson-text .eqp-preview').first()).toBeVisible();
+    // When it showed, the lesson had not mounted and the figure was waiting for three.js, while
+    // the prose's formulas were drawn and the panels showed their symbolic forms.
+    expect(
+      await page.evaluate(() => (window as unknown as { __atFirstText: unknown }).__atFirstText),
+    ).toEqual({
+      mounted: false,
+      figureWaits: true,
+      formula: true,
+      preview: true,
+    });
 
     await expect(page.locator(`article[data-lesson="${lesson.id}"]`)).toHaveAttribute(
       'data-ready',
