@@ -157,20 +157,24 @@ describe('every lesson’s lesson.md', () => {
     .filter((d) => d.isDirectory())
     .map((d) => d.name);
 
-  it.each(ids)('%s builds, and places every part its parts.ts declares', async (id) => {
-    const { parts: lessonParts } = (await import(`../../src/lessons/${id}/parts.ts`)) as {
-      parts: CompileParts;
-    };
-    const source = readFileSync(join(lessonsDir, id, 'lesson.md'), 'utf8');
-    const out = await compileLessonMarkdown(source, {
-      file: `src/lessons/${id}/lesson.md`,
-      parts: lessonParts,
-    });
-    expect(new Set(out.panels)).toEqual(new Set(Object.keys(lessonParts.panels)));
-    expect(new Set(out.live)).toEqual(new Set(Object.keys(lessonParts.live)));
-    expect(new Set(out.controls)).toEqual(new Set(lessonParts.controls));
-    expect(new Set(out.figures)).toEqual(new Set(lessonParts.figures));
-    expect(out.html.length).toBeGreaterThan(200);
-    // A build step: algebra renders 72 formulas, which takes seconds on a busy 2-core machine.
-  }, 30_000);
+  it.each(ids)(
+    '%s builds, and places every part its parts.ts declares',
+    async (id) => {
+      const { parts: lessonParts } = (await import(`../../src/lessons/${id}/parts.ts`)) as {
+        parts: CompileParts;
+      };
+      const source = readFileSync(join(lessonsDir, id, 'lesson.md'), 'utf8');
+      const out = await compileLessonMarkdown(source, {
+        file: `src/lessons/${id}/lesson.md`,
+        parts: lessonParts,
+      });
+      expect(new Set(out.panels)).toEqual(new Set(Object.keys(lessonParts.panels)));
+      expect(new Set(out.live)).toEqual(new Set(Object.keys(lessonParts.live)));
+      expect(new Set(out.controls)).toEqual(new Set(lessonParts.controls));
+      expect(new Set(out.figures)).toEqual(new Set(lessonParts.figures));
+      expect(out.html.length).toBeGreaterThan(200);
+      // A build step: algebra renders 72 formulas, which takes seconds on a busy 2-core machine.
+    },
+    30_000,
+  );
 });
