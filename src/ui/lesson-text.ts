@@ -3,9 +3,11 @@
  * build/lesson-markdown.ts) and the shell shows it as soon as it arrives; this fills its
  * placeholders once the lesson's code has loaded:
  * - `::panels{build=id}`: the symbolic previews give way to live panels from `parts.panels[id]`;
- * - `:live[id]`: the text of `parts.live[id](state)`, kept up to date (off screen, once the
- *   controls rest: see ./rest);
+ * - `:live[id]`: the text of `parts.live[id](state)`, kept up to date;
  * - `::controls{id}` and `::figure{id}`: boxes that the lesson's code fills, by id.
+ *
+ * Panels and values off screen are not rebuilt on every step of a drag, only once the controls
+ * rest or they come into view (./rest).
  *
  * ```ts
  * const text = mountLessonText(slots.text, parts, state, { url });
@@ -27,6 +29,7 @@ import {
 } from '../equations/lesson-text';
 import { mountEquationPanels, type EquationPanels } from './equation-panel';
 import { createLiveViews } from './rest';
+import { setText } from './text';
 import type { UrlState } from './url-state';
 
 export interface LessonText<S> {
@@ -53,13 +56,13 @@ export function mountLessonText<S>(
   options: { url?: UrlState } = {},
 ): LessonText<S> {
   const present = host.hasAttribute(TEXT_READY_ATTRIBUTE);
-  const groups = new Map<string, EquationPanels<S>>();
+  const groups = new Map<string, { box: HTMLElement; panels: EquationPanels<S> }>();
   for (const box of host.querySelectorAll<HTMLElement>(selector('panels'))) {
     const id = box.getAttribute(PLACEHOLDER_ATTRIBUTE.panels)!;
     const build = parts.panels[id];
     if (!build) throw new Error(`lesson.md places ::panels{build=${id}}, which parts.ts lacks`);
     box.replaceChildren();
-    groups.set(id, mountEquationPanels(box, build, state, options));
+    groups.set(id, { box, panels: mountEquationPanels(box, build, state, options) });
   }
   const lives = [...host.querySelectorAll<HTMLElement>(selector('live'))].map((node) => {
     const id = node.getAttribute(PLACEHOLDER_ATTRIBUTE.live)!;
@@ -82,9 +85,11 @@ export function mountLessonText<S>(
     return element;
   };
 
+  // A group or a value off screen is not even built while the controls move: it catches up
+  // once they rest or it scrolls into view (see createLiveViews).
   const update = (next: S): void => {
-    for (const group of groups.values()) group.update(next);
-    for (const { node, value } of lives) views.set(node, value(next));
+    for (const { box, panels } of groups.values()) views.run(box, () => panels.update(next, true));
+    for (const { node, value } of lives) views.run(node, () => setText(node, value(next)));
   };
   update(state);
 
@@ -92,10 +97,10 @@ export function mountLessonText<S>(
     update,
     controls: (id) => box('controls', id),
     figure: (id) => box('figures', id),
-    panels: (id) => groups.get(id),
+    panels: (id) => groups.get(id)?.panels,
     dispose() {
       views.dispose();
-      for (const group of groups.values()) group.dispose();
+      for (const { panels } of groups.values()) panels.dispose();
       groups.clear();
       detached.length = 0;
       host.replaceChildren();
