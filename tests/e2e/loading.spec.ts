@@ -82,5 +82,7 @@ for (const lesson of LESSONS) {
       `${lesson.id}: first paragraph on screen at ${times.firstText.toFixed(0)} ms; three.js and KaTeX's JS downloaded at ${times.threeDone.toFixed(0)} ms`,
     );
     expect(times.firstText).toBeLessThan(times.threeDone);
+    // The render worker may still be fetching a script held back above: let it go quietly.
+    await page.context().unrouteAll({ behavior: 'ignoreErrors' });
   });
 }
