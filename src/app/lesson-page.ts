@@ -86,6 +86,7 @@ export function mountLessonPage(
     text: 'Loading the 3D scene…',
   });
   figure.append(loading);
+  if (!embed) figure.append(figureSizeToggle(figure));
   const controls = el('div', {
     className: 'lesson-controls',
     attrs: { role: 'group', 'aria-label': 'Controls' },
@@ -160,7 +161,14 @@ export function mountLessonPage(
         'div',
         { className: 'lesson-layout' },
         text,
-        el('div', { className: 'lesson-aside' }, figure, controls, tools, keyPanels),
+        // The figure stays put while the controls under it scroll on their own (a wide screen):
+        // the control in use and the scene it changes are on screen together.
+        el(
+          'div',
+          { className: 'lesson-aside' },
+          figure,
+          el('div', { className: 'lesson-aside-scroll' }, controls, tools, keyPanels),
+        ),
       ),
     );
   }
@@ -248,6 +256,45 @@ export function mountLessonPage(
       }
     },
   };
+}
+
+/** Where the phone's choice of figure size is kept for the visit (the tab's session). */
+const FIGURE_SIZE_KEY = 'quaternion-lab:figure-collapsed';
+
+/**
+ * On a phone the figure is pinned above the text and controls. This button folds it to a bar and
+ * back, so that a long panel has the screen; the choice holds for the visit. (Wide screens have
+ * room for both and hide the button.)
+ */
+function figureSizeToggle(figure: HTMLElement): HTMLButtonElement {
+  const read = (): boolean => {
+    try {
+      return sessionStorage.getItem(FIGURE_SIZE_KEY) === '1';
+    } catch {
+      return false;
+    }
+  };
+  const button = el('button', {
+    className: 'figure-size',
+    attrs: { type: 'button', 'aria-label': 'Hide the 3D view' },
+  });
+  const apply = (collapsed: boolean): void => {
+    figure.classList.toggle('is-collapsed', collapsed);
+    button.setAttribute('aria-expanded', String(!collapsed));
+    button.textContent = collapsed ? 'Show the 3D view ▾' : 'Hide ▴';
+    button.setAttribute('aria-label', collapsed ? 'Show the 3D view' : 'Hide the 3D view');
+  };
+  apply(read());
+  button.addEventListener('click', () => {
+    const collapsed = !figure.classList.contains('is-collapsed');
+    apply(collapsed);
+    try {
+      sessionStorage.setItem(FIGURE_SIZE_KEY, collapsed ? '1' : '0');
+    } catch {
+      // Storage can be off (private mode): the choice then lasts until the next page.
+    }
+  });
+  return button;
 }
 
 /** "Copy link" and "Embed" (an iframe snippet for the current view, state included). */
