@@ -2,6 +2,7 @@
  * Native, keyboard-accessible controls with visible labels (UI.md "Controls"): a slider that shows
  * its value and unit, a toggle button with aria-pressed, a plain button and a select.
  */
+import { displayDecimals, keyStep, parseTyped, stepBy } from './slider-model';
 import { setText } from './text';
 
 let uid = 0;
@@ -40,12 +41,12 @@ export interface Slider {
   readonly value: number;
 }
 
-function decimalsOf(step: number): number {
-  const text = String(step);
-  const dot = text.indexOf('.');
-  return dot < 0 ? 0 : text.length - dot - 1;
-}
-
+/**
+ * A range slider with a number field beside it: drag it, move it with the arrow keys (Shift for
+ * a finer step, see ./slider-model), or type an exact value such as 89.9. The value shown, in the
+ * field and the readout, is the lesson's value, not where the thumb stopped: a typed 89.9 on a 1°
+ * slider reads 89.9, and the thumb sits at 90.
+ */
 export function createSlider(options: SliderOptions): Slider {
   const id = uniqueId('slider');
   const element = document.createElement('div');
@@ -64,43 +65,126 @@ export function createSlider(options: SliderOptions): Slider {
   input.min = String(options.min);
   input.max = String(options.max);
   input.step = String(options.step);
-  const digits = decimalsOf(options.step);
-  const format = options.format ?? ((v: number) => v.toFixed(digits));
   const unit = options.unit ?? '';
+  const plain = (v: number): string => v.toFixed(displayDecimals(v, options.step));
+  const format = options.format ?? plain;
+  // With a format of its own (degrees with radians, say), the readout says more than the field.
+  if (!options.format) output.classList.add('control-value-same');
 
+  const field = document.createElement('input');
+  field.type = 'text';
+  field.inputMode = 'decimal';
+  field.className = 'control-number';
+  field.autocomplete = 'off';
+  field.spellcheck = false;
+  field.setAttribute('aria-label', `${options.label}: exact value`);
+  const errorId = uniqueId('slider-error');
+  const error = document.createElement('p');
+  error.className = 'control-error';
+  error.id = errorId;
+  error.setAttribute('role', 'alert');
+  error.hidden = true;
+
+  let current = options.value;
   // Lessons set the slider back to the value it just reported: a rewrite of the same text would
   // still lay the row out again, on every step of a drag.
   const outside = (value: number): boolean => value < options.min || value > options.max;
   const show = (value: number): void => {
     const text = minus(format(value)) + unit + (outside(value) ? ' (beyond the slider)' : '');
-    if (output.textContent === text) return;
-    setText(output, text);
-    input.setAttribute('aria-valuetext', text);
+    if (output.textContent !== text) {
+      setText(output, text);
+      input.setAttribute('aria-valuetext', text);
+    }
+    // Never under the student's hands: a field being typed in keeps what was typed.
+    const typed = minus(plain(value));
+    if (document.activeElement !== field && field.value !== typed) field.value = typed;
   };
   const set = (value: number): void => {
+    current = value;
     const raw = String(value);
     if (input.value !== raw) input.value = raw;
-    // Past the slider's end, where the thumb stops, the value itself: a value typed elsewhere
-    // may lie there. Within, the thumb's value, as an input shows it.
-    show(Number.isFinite(value) && outside(value) ? value : Number(input.value));
+    show(value);
   };
   set(options.value);
-  input.addEventListener('input', () => {
-    const value = Number(input.value);
+  const report = (value: number): void => {
+    current = value;
     show(value);
     options.onInput(value);
+  };
+  input.addEventListener('input', () => report(Number(input.value)));
+  input.addEventListener('keydown', (event) => {
+    const dir =
+      event.key === 'ArrowRight' || event.key === 'ArrowUp'
+        ? 1
+        : event.key === 'ArrowLeft' || event.key === 'ArrowDown'
+          ? -1
+          : event.key === 'PageUp'
+            ? 10
+            : event.key === 'PageDown'
+              ? -10
+              : 0;
+    if (dir === 0 || event.altKey || event.ctrlKey || event.metaKey) return;
+    event.preventDefault();
+    const delta = dir * keyStep(options.min, options.max, options.step, event.shiftKey);
+    const next = Math.min(options.max, Math.max(options.min, stepBy(current, delta)));
+    if (next === current) return;
+    input.value = String(next);
+    report(next);
+  });
+
+  const clearError = (): void => {
+    if (error.hidden) return;
+    error.hidden = true;
+    field.removeAttribute('aria-invalid');
+    field.removeAttribute('aria-describedby');
+  };
+  const commit = (): void => {
+    const typed = parseTyped(field.value, options.min, options.max, unit);
+    if (!typed.ok) {
+      error.textContent = typed.message;
+      error.hidden = false;
+      field.setAttribute('aria-invalid', 'true');
+      field.setAttribute('aria-describedby', errorId);
+      return;
+    }
+    clearError();
+    if (typed.value === current) return show(current);
+    input.value = String(typed.value);
+    report(typed.value);
+  };
+  field.addEventListener('change', commit);
+  field.addEventListener('keydown', (event) => {
+    if (event.key === 'Enter') commit();
+    if (event.key === 'Escape') {
+      clearError();
+      field.value = minus(plain(current));
+    }
+  });
+  field.addEventListener('blur', () => {
+    // A refused value stays for the student to fix; an accepted one reads as the slider shows it.
+    if (error.hidden) field.value = minus(plain(current));
   });
 
   const head = document.createElement('div');
   head.className = 'control-head';
   head.append(label, output);
-  element.append(head, input);
+  const row = document.createElement('div');
+  row.className = 'control-slider-row';
+  row.append(input, field);
+  if (unit.trim()) {
+    const u = document.createElement('span');
+    u.className = 'control-unit';
+    u.setAttribute('aria-hidden', 'true');
+    u.textContent = unit.trim();
+    row.append(u);
+  }
+  element.append(head, row, error);
   return {
     element,
     input,
     set,
     get value() {
-      return Number(input.value);
+      return current;
     },
   };
 }
