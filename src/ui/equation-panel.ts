@@ -55,6 +55,7 @@ import {
   slotDigits,
   slotForm,
   slotTexts,
+  breakAtRelations,
   type PreparedTex,
 } from './panel-model';
 import { boolParam, type ParamSpec, type UrlState } from './url-state';
@@ -93,6 +94,12 @@ export interface EquationPanel {
 }
 
 let panelSerial = 0;
+
+/**
+ * The smallest scale a panel draws its maths at to fit (KaTeX's 1.21em of an 18 px body, so
+ * about 16 px): below that a formula is broken over lines instead, or scrolls.
+ */
+const FIT_FLOOR = 0.74;
 
 function make<K extends keyof HTMLElementTagNameMap>(
   tag: K,
@@ -189,7 +196,13 @@ class MathArea {
     });
     // What overflows changes with the panel's width, when the window is resized.
     if (typeof ResizeObserver === 'function') {
-      this.resizes = new ResizeObserver(() => this.checkScroll());
+      let width = -1;
+      this.resizes = new ResizeObserver((entries) => {
+        const now = Math.round(entries[0]?.contentRect.width ?? 0);
+        if (width >= 0 && now !== width) this.resized();
+        else this.checkScroll();
+        width = now;
+      });
       this.resizes.observe(this.element);
     }
     // Prose far from the view is not laid out (content-visibility: auto, app/styles.css), so its
@@ -216,7 +229,18 @@ class MathArea {
     return this.tex;
   }
 
-  show(tex: string): void {
+  /** The TeX last asked for, before any line breaks this area added. */
+  private asked = '';
+  /** The maths is drawn broken over lines at its relations (it did not fit at FIT_FLOOR). */
+  private wrapped = false;
+  /** The scale the maths is drawn at, from FIT_FLOOR to 1, so that it fits its panel. */
+  private fit = 1;
+  /** Something other than a number changed: a smaller formula may fit at a larger scale. */
+  private mayGrow = false;
+
+  show(asked: string): void {
+    this.asked = asked;
+    const tex = this.wrapped ? breakAtRelations(asked) : asked;
     if (tex === this.tex) return;
     const next = prepareTex(tex);
     const prev = this.prepared;
@@ -228,6 +252,7 @@ class MathArea {
     }
     this.dropPendingMath();
     this.element.innerHTML = renderTex(next.marked);
+    this.mayGrow = true;
     this.renders += 1;
     this.element.dataset.renders = String(this.renders);
     this.prepared = next;
@@ -268,6 +293,7 @@ class MathArea {
     // the work skipping saves: keep the region as it is (focusable until shown not to overflow)
     // and check when the block is laid out.
     if (this.element.checkVisibility?.({ contentVisibilityAuto: true }) === false) return;
+    if (this.refit()) return;
     const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
     // Taking a focused element out of the tab order would drop the focus to the page.
     if (!overflows && this.overflows !== false && document.activeElement === this.element) {
@@ -299,6 +325,60 @@ class MathArea {
       this.element.removeAttribute('role');
       this.element.removeAttribute('aria-label');
     }
+  }
+
+  /**
+   * Fits the maths to the panel's width: a formula a little too wide is drawn smaller, down to
+   * FIT_FLOOR; one still too wide then is broken over lines at its relations, and only what is
+   * wider even so scrolls. Runs where {@link keyboardScroll} does, after the frame, so the widths
+   * it reads are already laid out; true if it changed something, which the next frame checks.
+   */
+  private refit(): boolean {
+    const room = this.element.clientWidth;
+    if (room === 0) return false;
+    const overflows = this.element.scrollWidth > room + 1;
+    // Only a formula that overflows is measured on every change; one drawn smaller is measured
+    // to grow again only after a full render or a resize, not on each step of a drag.
+    if (!overflows && (this.fit === 1 || !this.mayGrow)) return false;
+    this.mayGrow = false;
+    const html = this.element.querySelector('.katex-html');
+    if (!html) return false;
+    const range = document.createRange();
+    range.selectNodeContents(html);
+    const natural = range.getBoundingClientRect().width / this.fit;
+    if (natural === 0) return false;
+    const want = Math.max(FIT_FLOOR, Math.min(1, (room - 2) / natural));
+    if (want === FIT_FLOOR && natural * FIT_FLOOR > room - 2 && !this.wrapped) {
+      const broken = breakAtRelations(this.asked);
+      if (broken !== this.asked) {
+        this.wrapped = true;
+        this.setFit(1);
+        this.show(this.asked);
+        return true;
+      }
+    }
+    // A few percent either way is not worth a relayout: numbers change width as they change.
+    if (Math.abs(want - this.fit) < 0.02 && !(overflows && want < this.fit)) return false;
+    this.setFit(want);
+    this.checkScroll();
+    return true;
+  }
+
+  private setFit(fit: number): void {
+    this.fit = fit;
+    if (fit === 1) this.element.style.removeProperty('--eqp-fit');
+    else this.element.style.setProperty('--eqp-fit', fit.toFixed(3));
+  }
+
+  /** The panel got wider or narrower: fit its maths afresh, from one line at full size. */
+  resized(): void {
+    this.mayGrow = true;
+    if (this.wrapped) {
+      this.wrapped = false;
+      this.setFit(1);
+      this.show(this.asked);
+    }
+    this.checkScroll();
   }
 
   /** The panel's name for the scroll region, e.g. `Eq 3: Cross product`. */

@@ -114,3 +114,84 @@ export function slotTexts(value: string): string[] {
 
 /** The atom classes KaTeX gives a number's four parts, in the order of {@link slotTexts}. */
 export const NUMBER_ATOMS = ['mopen', 'mord', 'mord', 'mclose'] as const;
+
+/** Relations a long formula may break before, at its top level. */
+const RELATIONS = ['=', '\\approx', '\\neq', '\\ne', '\\equiv', '\\Rightarrow', '\\iff', '\\to'];
+/** Separators between two statements of one formula (`r = …, \quad θ = …`). */
+const SEPARATOR = /^,?\s*\\q?quad(?![a-zA-Z])/;
+
+/**
+ * `tex` broken over lines at its top-level relations, aligned on them: `A = B = C` becomes
+ * `\begin{aligned} A &= B \\ &= C \end{aligned}`, and statements that `\quad` separates each get
+ * lines of their own. A formula with no more than one relation, or already on several lines,
+ * is returned as it is. Braces, `\left…\right` and environments are not broken into.
+ */
+export function breakAtRelations(tex: string): string {
+  if (
+    /\\\\|\\begin\{(?:aligned|gathered|array|cases)\}/.test(
+      tex.replace(/\\begin\{[pbBvV]?matrix\}[\s\S]*?\\end\{[pbBvV]?matrix\}/g, ''),
+    )
+  )
+    return tex;
+  const statements: { lhs: string; rest: { rel: string; rhs: string }[] }[] = [];
+  let current = { lhs: '', rest: [] as { rel: string; rhs: string }[] };
+  let buffer = '';
+  let depth = 0;
+  const flushPart = (rel?: string): void => {
+    if (current.rest.length === 0 && rel === undefined) current.lhs = buffer;
+    else if (current.rest.length === 0) current.lhs = buffer;
+    else current.rest[current.rest.length - 1]!.rhs = buffer;
+    buffer = '';
+  };
+  for (let i = 0; i < tex.length;) {
+    const rest = tex.slice(i);
+    if (rest.startsWith('\\left') && !/^\\left[a-zA-Z]/.test(rest.slice(5))) depth++;
+    else if (rest.startsWith('\\right') && !/^[a-zA-Z]/.test(rest.slice(6))) depth--;
+    else if (rest.startsWith('\\begin{')) depth++;
+    else if (rest.startsWith('\\end{')) depth--;
+    if (depth === 0) {
+      const sep = SEPARATOR.exec(rest);
+      if (sep && (current.rest.length > 0 || buffer.trim())) {
+        flushPart();
+        statements.push(current);
+        current = { lhs: '', rest: [] };
+        i += sep[0].length;
+        continue;
+      }
+      const rel = RELATIONS.find(
+        (r) => rest.startsWith(r) && (r === '=' || !/^[a-zA-Z]/.test(rest.slice(r.length))),
+      );
+      if (rel && !(rel === '=' && tex[i - 1] === '\\')) {
+        flushPart(rel);
+        current.rest.push({ rel, rhs: '' });
+        i += rel.length;
+        continue;
+      }
+    }
+    const ch = tex[i]!;
+    if (ch === '\\') {
+      // A command or an escaped character moves as one token, so `\{` is not a brace.
+      const command = /^\\(?:[a-zA-Z]+|.)/.exec(rest)![0];
+      buffer += command;
+      i += command.length;
+      continue;
+    }
+    if (ch === '{') depth++;
+    if (ch === '}') depth--;
+    buffer += ch;
+    i++;
+  }
+  flushPart();
+  statements.push(current);
+  const relations = statements.reduce((n, s) => n + s.rest.length, 0);
+  if (relations < 2 && statements.length < 2) return tex;
+  const lines = statements.flatMap((s) =>
+    s.rest.length === 0
+      ? [s.lhs.trim()]
+      : s.rest.map(
+          ({ rel, rhs }, k) =>
+            `${k === 0 && s.lhs.trim() ? `${s.lhs.trim()} ` : ''}&${rel} ${rhs.trim()}`,
+        ),
+  );
+  return `\\begin{aligned} ${lines.join(' \\\\ ')} \\end{aligned}`;
+}
