@@ -31,6 +31,11 @@ export interface SliderOptions {
   readonly onInput: (value: number) => void;
   /** Extra hint under the label, e.g. "in radians: 0.785". */
   readonly name?: string;
+  /**
+   * A number field beside the range for typing an exact value (default true). Off for a slider
+   * whose readout is not its value, such as "statement 3 of 10" for the value 2.
+   */
+  readonly field?: boolean;
 }
 
 export interface Slider {
@@ -53,6 +58,7 @@ export function createSlider(options: SliderOptions): Slider {
   element.className = 'control control-slider';
   const label = document.createElement('label');
   label.htmlFor = id;
+  label.id = `${id}-label`;
   label.className = 'control-label';
   label.textContent = options.label;
   const output = document.createElement('output');
@@ -68,8 +74,6 @@ export function createSlider(options: SliderOptions): Slider {
   const unit = options.unit ?? '';
   const plain = (v: number): string => v.toFixed(displayDecimals(v, options.step));
   const format = options.format ?? plain;
-  // With a format of its own (degrees with radians, say), the readout says more than the field.
-  if (!options.format) output.classList.add('control-value-same');
 
   const field = document.createElement('input');
   field.type = 'text';
@@ -77,7 +81,13 @@ export function createSlider(options: SliderOptions): Slider {
   field.className = 'control-number';
   field.autocomplete = 'off';
   field.spellcheck = false;
-  field.setAttribute('aria-label', `${options.label}: exact value`);
+  // Named after the label, which a lesson may rewrite (euler's φ, θ, ψ follow the sequence).
+  const fieldName = document.createElement('span');
+  fieldName.id = `${id}-field-name`;
+  fieldName.className = 'control-sr';
+  fieldName.textContent = '(exact value)';
+  field.setAttribute('aria-labelledby', `${label.id} ${fieldName.id}`);
+  const withField = options.field !== false;
   const errorId = uniqueId('slider-error');
   const error = document.createElement('p');
   error.className = 'control-error';
@@ -91,13 +101,17 @@ export function createSlider(options: SliderOptions): Slider {
   const outside = (value: number): boolean => value < options.min || value > options.max;
   const show = (value: number): void => {
     const text = minus(format(value)) + unit + (outside(value) ? ' (beyond the slider)' : '');
+    const typed = minus(plain(value));
     if (output.textContent !== text) {
       setText(output, text);
       input.setAttribute('aria-valuetext', text);
+      // A readout that says no more than the field beside it is for screen readers only.
+      const same = withField && text === typed + unit;
+      if (output.classList.contains('control-value-same') !== same)
+        output.classList.toggle('control-value-same', same);
     }
     // Never under the student's hands: a field being typed in keeps what was typed.
-    const typed = minus(plain(value));
-    if (document.activeElement !== field && field.value !== typed) field.value = typed;
+    if (withField && document.activeElement !== field && field.value !== typed) field.value = typed;
   };
   const set = (value: number): void => {
     current = value;
@@ -170,8 +184,9 @@ export function createSlider(options: SliderOptions): Slider {
   head.append(label, output);
   const row = document.createElement('div');
   row.className = 'control-slider-row';
-  row.append(input, field);
-  if (unit.trim()) {
+  row.append(input);
+  if (withField) row.append(field, fieldName);
+  if (withField && unit.trim()) {
     const u = document.createElement('span');
     u.className = 'control-unit';
     u.setAttribute('aria-hidden', 'true');
@@ -256,6 +271,7 @@ export function createSelect<T extends string>(options: SelectOptions<T>): Selec
   element.className = 'control control-select';
   const label = document.createElement('label');
   label.htmlFor = id;
+  label.id = `${id}-label`;
   label.className = 'control-label';
   label.textContent = options.label;
   const select = document.createElement('select');

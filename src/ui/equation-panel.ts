@@ -55,7 +55,7 @@ import {
   slotDigits,
   slotForm,
   slotTexts,
-  breakAtRelations,
+  breakLines,
   type PreparedTex,
 } from './panel-model';
 import { boolParam, type ParamSpec, type UrlState } from './url-state';
@@ -231,8 +231,8 @@ class MathArea {
 
   /** The TeX last asked for, before any line breaks this area added. */
   private asked = '';
-  /** The maths is drawn broken over lines at its relations (it did not fit at FIT_FLOOR). */
-  private wrapped = false;
+  /** How far the maths is broken over lines (panel-model's breakLines), 0 for one line. */
+  private wrapLevel: 0 | 1 | 2 | 3 = 0;
   /** The scale the maths is drawn at, from FIT_FLOOR to 1, so that it fits its panel. */
   private fit = 1;
   /** Something other than a number changed: a smaller formula may fit at a larger scale. */
@@ -240,7 +240,7 @@ class MathArea {
 
   show(asked: string): void {
     this.asked = asked;
-    const tex = this.wrapped ? breakAtRelations(asked) : asked;
+    const tex = this.wrapLevel === 0 ? asked : breakLines(asked, this.wrapLevel);
     if (tex === this.tex) return;
     const next = prepareTex(tex);
     const prev = this.prepared;
@@ -348,10 +348,12 @@ class MathArea {
     const natural = range.getBoundingClientRect().width / this.fit;
     if (natural === 0) return false;
     const want = Math.max(FIT_FLOOR, Math.min(1, (room - 2) / natural));
-    if (want === FIT_FLOOR && natural * FIT_FLOOR > room - 2 && !this.wrapped) {
-      const broken = breakAtRelations(this.asked);
-      if (broken !== this.asked) {
-        this.wrapped = true;
+    if (want === FIT_FLOOR && natural * FIT_FLOOR > room - 2) {
+      // Too wide even at the floor: break it over more lines, the gentlest way that changes it.
+      const now = this.tex;
+      for (let level = this.wrapLevel + 1; level <= 3; level++) {
+        if (breakLines(this.asked, level as 1 | 2 | 3) === now) continue;
+        this.wrapLevel = level as 1 | 2 | 3;
         this.setFit(1);
         this.show(this.asked);
         return true;
@@ -373,8 +375,8 @@ class MathArea {
   /** The panel got wider or narrower: fit its maths afresh, from one line at full size. */
   resized(): void {
     this.mayGrow = true;
-    if (this.wrapped) {
-      this.wrapped = false;
+    if (this.wrapLevel > 0) {
+      this.wrapLevel = 0;
       this.setFit(1);
       this.show(this.asked);
     }

@@ -117,81 +117,128 @@ export const NUMBER_ATOMS = ['mopen', 'mord', 'mord', 'mclose'] as const;
 
 /** Relations a long formula may break before, at its top level. */
 const RELATIONS = ['=', '\\approx', '\\neq', '\\ne', '\\equiv', '\\Rightarrow', '\\iff', '\\to'];
-/** Separators between two statements of one formula (`r = …, \quad θ = …`). */
-const SEPARATOR = /^,?\s*\\q?quad(?![a-zA-Z])/;
+
+/** A cut of a TeX string at its top level: what matched there, and where. */
+interface Cut {
+  readonly at: number;
+  readonly text: string;
+}
 
 /**
- * `tex` broken over lines at its top-level relations, aligned on them: `A = B = C` becomes
- * `\begin{aligned} A &= B \\ &= C \end{aligned}`, and statements that `\quad` separates each get
- * lines of their own. A formula with no more than one relation, or already on several lines,
- * is returned as it is. Braces, `\left…\right` and environments are not broken into.
+ * The places at the top level of `tex` (outside braces, `\left…\right` and environments) where
+ * `match` matches, scanning token by token so that `\{` is no brace and `\leftarrow` no `\left`.
  */
-export function breakAtRelations(tex: string): string {
-  if (
-    /\\\\|\\begin\{(?:aligned|gathered|array|cases)\}/.test(
-      tex.replace(/\\begin\{[pbBvV]?matrix\}[\s\S]*?\\end\{[pbBvV]?matrix\}/g, ''),
-    )
-  )
-    return tex;
-  const statements: { lhs: string; rest: { rel: string; rhs: string }[] }[] = [];
-  let current = { lhs: '', rest: [] as { rel: string; rhs: string }[] };
-  let buffer = '';
+function topLevelCuts(tex: string, match: (rest: string, prev: string) => string | null): Cut[] {
+  const cuts: Cut[] = [];
   let depth = 0;
-  const flushPart = (rel?: string): void => {
-    if (current.rest.length === 0 && rel === undefined) current.lhs = buffer;
-    else if (current.rest.length === 0) current.lhs = buffer;
-    else current.rest[current.rest.length - 1]!.rhs = buffer;
-    buffer = '';
-  };
+  let prev = '';
   for (let i = 0; i < tex.length;) {
     const rest = tex.slice(i);
-    if (rest.startsWith('\\left') && !/^\\left[a-zA-Z]/.test(rest.slice(5))) depth++;
-    else if (rest.startsWith('\\right') && !/^[a-zA-Z]/.test(rest.slice(6))) depth--;
-    else if (rest.startsWith('\\begin{')) depth++;
-    else if (rest.startsWith('\\end{')) depth--;
     if (depth === 0) {
-      const sep = SEPARATOR.exec(rest);
-      if (sep && (current.rest.length > 0 || buffer.trim())) {
-        flushPart();
-        statements.push(current);
-        current = { lhs: '', rest: [] };
-        i += sep[0].length;
-        continue;
-      }
-      const rel = RELATIONS.find(
-        (r) => rest.startsWith(r) && (r === '=' || !/^[a-zA-Z]/.test(rest.slice(r.length))),
-      );
-      if (rel && !(rel === '=' && tex[i - 1] === '\\')) {
-        flushPart(rel);
-        current.rest.push({ rel, rhs: '' });
-        i += rel.length;
+      const hit = match(rest, prev);
+      if (hit) {
+        cuts.push({ at: i, text: hit });
+        i += hit.length;
+        prev = hit;
         continue;
       }
     }
-    const ch = tex[i]!;
-    if (ch === '\\') {
-      // A command or an escaped character moves as one token, so `\{` is not a brace.
-      const command = /^\\(?:[a-zA-Z]+|.)/.exec(rest)![0];
-      buffer += command;
-      i += command.length;
-      continue;
+    const token = /^\\(?:[a-zA-Z]+|.)/.exec(rest)?.[0] ?? tex[i]!;
+    if (token === '{' || token === '\\left' || token === '\\begin') depth++;
+    else if (token === '}' || token === '\\right' || token === '\\end') depth--;
+    // \begin{aligned} and \end{aligned}: the name's braces are not a group of their own.
+    if (token === '\\begin' || token === '\\end') {
+      const name = /^\{[a-zA-Z*]+\}/.exec(tex.slice(i + token.length))?.[0] ?? '';
+      i += name.length;
     }
-    if (ch === '{') depth++;
-    if (ch === '}') depth--;
-    buffer += ch;
-    i++;
+    i += token.length;
+    if (token.trim()) prev = token;
   }
-  flushPart();
-  statements.push(current);
-  const relations = statements.reduce((n, s) => n + s.rest.length, 0);
-  if (relations < 2 && statements.length < 2) return tex;
-  const lines = statements.flatMap((s) =>
-    s.rest.length === 0
-      ? [s.lhs.trim()]
-      : s.rest.map(
-          ({ rel, rhs }, k) =>
-            `${k === 0 && s.lhs.trim() ? `${s.lhs.trim()} ` : ''}&${rel} ${rhs.trim()}`,
-        ),
+  return cuts;
+}
+
+const splitAt = (tex: string, cuts: readonly Cut[]): string[] => {
+  const parts: string[] = [];
+  let from = 0;
+  for (const cut of cuts) {
+    parts.push(tex.slice(from, cut.at));
+    from = cut.at + cut.text.length;
+  }
+  parts.push(tex.slice(from));
+  return parts;
+};
+
+const relationAt = (rest: string): string | null =>
+  RELATIONS.find(
+    (r) => rest.startsWith(r) && (r === '=' || !/^[a-zA-Z]/.test(rest.slice(r.length))),
+  ) ?? null;
+const separatorAt = (rest: string): string | null =>
+  /^,?\s*\\q?quad(?![a-zA-Z])\s*/.exec(rest)?.[0] ?? null;
+const lineBreakAt = (rest: string): string | null => (rest.startsWith('\\\\') ? '\\\\' : null);
+
+/** One statement as aligned lines: `a = b = c` → `a &= b`, `&= c`. */
+function statementLines(statement: string): string[] {
+  const cuts = topLevelCuts(statement, relationAt);
+  if (cuts.length === 0) return [statement.trim()];
+  const parts = splitAt(statement, cuts);
+  return cuts.map((cut, k) => {
+    const lhs = k === 0 ? parts[0]!.trim() : '';
+    return `${lhs ? `${lhs} ` : ''}&${cut.text} ${parts[k + 1]!.trim()}`;
+  });
+}
+
+/** A line cut in two at the top-level + or − nearest its middle, the second half indented. */
+function halve(line: string): string[] {
+  const signs = topLevelCuts(line, (rest, prev) =>
+    (rest[0] === '+' || rest[0] === '-') && prev !== '' && !/^[&=([{,]$|^\\(?:left|quad)/.test(prev)
+      ? rest[0]
+      : null,
   );
+  const amp = line.indexOf('&');
+  const usable = signs.filter((c) => c.at > amp + 2);
+  if (usable.length === 0) return [line];
+  const middle = line.length / 2;
+  const cut = usable.reduce((a, b) => (Math.abs(b.at - middle) < Math.abs(a.at - middle) ? b : a));
+  return [line.slice(0, cut.at).trimEnd(), `&\\quad ${line.slice(cut.at).trim()}`];
+}
+
+const ALIGNED = /^\s*\\begin\{aligned\}([\s\S]*)\\end\{aligned\}\s*$/;
+
+/**
+ * `tex` broken over lines so that a long formula fits a narrow panel, aligned on its relations.
+ * - Level 1: `A = B = C` becomes `A &= B \\ &= C`, and statements that `\quad` separates get
+ *   lines of their own.
+ * - Level 2: the same inside a formula that is already an `aligned` block.
+ * - Level 3: besides, each line is cut in two at the `+` or `−` nearest its middle.
+ * Braces, `\left…\right` and environments are never broken into. A formula with nothing to
+ * break is returned as it is.
+ */
+export function breakLines(tex: string, level: 1 | 2 | 3): string {
+  const block = ALIGNED.exec(tex);
+  let lines: string[];
+  if (block) {
+    if (level < 2) return tex;
+    lines = splitAt(block[1]!, topLevelCuts(block[1]!, lineBreakAt)).flatMap((line) => {
+      const statements = splitAt(line, topLevelCuts(line, separatorAt)).filter((x) => x.trim());
+      if (statements.length < 2) return [line.trim()];
+      // The first keeps its own alignment mark; the others align on their first relation.
+      return [
+        statements[0]!.trim().replace(/,\s*$/, ''),
+        ...statements.slice(1).flatMap((st) => statementLines(st.replace(/,\s*$/, ''))),
+      ];
+    });
+  } else {
+    if (topLevelCuts(tex, lineBreakAt).length > 0) return tex;
+    const statements = splitAt(tex, topLevelCuts(tex, separatorAt)).filter((x) => x.trim());
+    lines = statements.flatMap((st) => statementLines(st.replace(/,\s*$/, '')));
+    if (lines.length < 2 && level < 3) return tex;
+  }
+  if (level === 3) lines = lines.flatMap(halve);
+  if (lines.length < 2) return tex;
   return `\\begin{aligned} ${lines.join(' \\\\ ')} \\end{aligned}`;
+}
+
+/** {@link breakLines} at level 1. */
+export function breakAtRelations(tex: string): string {
+  return breakLines(tex, 1);
 }

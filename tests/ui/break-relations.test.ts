@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { breakAtRelations } from '../../src/ui/panel-model';
+import { breakAtRelations, breakLines } from '../../src/ui/panel-model';
 import { assertTex } from '../../src/ui/katex';
 
 describe('breaking a long formula at its relations', () => {
@@ -34,6 +34,39 @@ describe('breaking a long formula at its relations', () => {
     const out = breakAtRelations(tex);
     expect(out).toContain('\\htmlData{qn=0}{1.00}');
     expect(out).toContain('\\htmlData{qn=1}{2.00}');
+    expect(() => assertTex(out)).not.toThrow();
+  });
+});
+
+describe('breaking an aligned formula further', () => {
+  const thm = String.raw`\begin{aligned} \mathbf{r} &= 0.866 + 0.5\mathbf{i}, \quad \theta = 0.524, \quad \mathbf{u} = \mathbf{i} \\ \mathbf{r}\mathbf{q}\mathbf{r}^* &= 1 + 2\mathbf{j} \end{aligned}`;
+
+  it('leaves an aligned block alone at level 1', () => {
+    expect(breakLines(thm, 1)).toBe(thm);
+  });
+
+  it('gives each \\quad statement inside it a line of its own at level 2', () => {
+    const out = breakLines(thm, 2);
+    expect(out).toBe(
+      String.raw`\begin{aligned} \mathbf{r} &= 0.866 + 0.5\mathbf{i} \\ \theta &= 0.524 \\ \mathbf{u} &= \mathbf{i} \\ \mathbf{r}\mathbf{q}\mathbf{r}^* &= 1 + 2\mathbf{j} \end{aligned}`,
+    );
+    expect(() => assertTex(out)).not.toThrow();
+  });
+
+  it('cuts each line at the + or − nearest its middle at level 3, never a leading sign', () => {
+    const out = breakLines('q = -1.00 + 2.00i - 3.00j + 4.00k', 3);
+    expect(out).toBe(
+      String.raw`\begin{aligned} q &= -1.00 + 2.00i \\ &\quad - 3.00j + 4.00k \end{aligned}`,
+    );
+    expect(() => assertTex(out)).not.toThrow();
+  });
+
+  it('breaks a table and the product beside it onto two lines, leaving the table whole', () => {
+    const tex = String.raw`\begin{array}{c|c} 1 & i \\ i & -1 \end{array} \qquad \mathbf{k}\mathbf{i} = \mathbf{j}`;
+    const out = breakLines(tex, 1);
+    expect(out).toContain(
+      String.raw`\begin{array}{c|c} 1 & i \\ i & -1 \end{array} \\ \mathbf{k}\mathbf{i} &= \mathbf{j}`,
+    );
     expect(() => assertTex(out)).not.toThrow();
   });
 });

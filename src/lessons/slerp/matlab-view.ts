@@ -128,7 +128,11 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
   pre.append(code);
   let lineEls: HTMLElement[] = [];
   const runRow = el('div', 'control-row slerp-run-row');
-  const runButton = createButton('▶ Run the listing', () => (stopRun ? stop() : run()));
+  const runButton = createButton(
+    '▶ Run the listing',
+    () => (stopRun ? stop() : run()),
+    'control-button slerp-matlab-run',
+  );
   runButton.setAttribute('aria-pressed', 'false');
   runButton.dataset.testid = 'matlab-run';
   const stepSlider = createSlider({
@@ -138,6 +142,7 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
     step: 1,
     value: step,
     format: (v) => `${v + 1} of ${trace.length}`,
+    field: false,
     onInput: (v) => {
       stop();
       step = v;
