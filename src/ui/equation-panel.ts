@@ -100,6 +100,9 @@ let panelSerial = 0;
  * about 16 px): below that a formula is broken over lines instead, or scrolls.
  */
 const FIT_FLOOR = 0.74;
+/** The floor in a panel narrower than {@link NARROW_PX}, a phone's: about 14 px. */
+const FIT_FLOOR_NARROW = 0.65;
+const NARROW_PX = 420;
 
 function make<K extends keyof HTMLElementTagNameMap>(
   tag: K,
@@ -329,7 +332,7 @@ class MathArea {
 
   /**
    * Fits the maths to the panel's width: a formula a little too wide is drawn smaller, down to
-   * FIT_FLOOR; one still too wide then is broken over lines at its relations, and only what is
+   * FIT_FLOOR (FIT_FLOOR_NARROW on a phone); one still too wide then is broken over lines at its relations, and only what is
    * wider even so scrolls. Runs where {@link keyboardScroll} does, after the frame, so the widths
    * it reads are already laid out; true if it changed something, which the next frame checks.
    */
@@ -347,8 +350,9 @@ class MathArea {
     range.selectNodeContents(html);
     const natural = range.getBoundingClientRect().width / this.fit;
     if (natural === 0) return false;
-    const want = Math.max(FIT_FLOOR, Math.min(1, (room - 2) / natural));
-    if (want === FIT_FLOOR && natural * FIT_FLOOR > room - 2) {
+    const floor = room < NARROW_PX ? FIT_FLOOR_NARROW : FIT_FLOOR;
+    const want = Math.max(floor, Math.min(1, (room - 2) / natural));
+    if (want === floor && natural * floor > room - 2) {
       // Too wide even at the floor: break it over more lines, the gentlest way that changes it.
       const now = this.tex;
       for (let level = this.wrapLevel + 1; level <= 3; level++) {

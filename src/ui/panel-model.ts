@@ -187,6 +187,24 @@ function statementLines(statement: string): string[] {
   });
 }
 
+/** An aligned line `a &= b = c` as `a &= b` and `&= c`: each further relation on a line. */
+function chainLines(line: string): string[] {
+  const amp = topLevelCuts(line, (rest) => (rest[0] === '&' ? '&' : null))[0];
+  if (!amp) return [line];
+  const after = line.slice(amp.at + 1);
+  const rel = relationAt(after.trimStart());
+  if (!rel) return [line];
+  const head = line.slice(0, amp.at + 1) + after.slice(0, after.indexOf(rel) + rel.length);
+  const tail = after.slice(after.indexOf(rel) + rel.length);
+  const cuts = topLevelCuts(tail, relationAt);
+  if (cuts.length === 0) return [line];
+  const parts = splitAt(tail, cuts);
+  return [
+    `${head} ${parts[0]!.trim()}`,
+    ...cuts.map((cut, k) => `&${cut.text} ${parts[k + 1]!.trim()}`),
+  ];
+}
+
 /** A line cut in two at the top-level + or − nearest its middle, the second half indented. */
 function halve(line: string): string[] {
   const signs = topLevelCuts(line, (rest, prev) =>
@@ -220,10 +238,9 @@ export function breakLines(tex: string, level: 1 | 2 | 3): string {
     if (level < 2) return tex;
     lines = splitAt(block[1]!, topLevelCuts(block[1]!, lineBreakAt)).flatMap((line) => {
       const statements = splitAt(line, topLevelCuts(line, separatorAt)).filter((x) => x.trim());
-      if (statements.length < 2) return [line.trim()];
       // The first keeps its own alignment mark; the others align on their first relation.
       return [
-        statements[0]!.trim().replace(/,\s*$/, ''),
+        ...chainLines(statements[0]!.trim().replace(/,\s*$/, '')),
         ...statements.slice(1).flatMap((st) => statementLines(st.replace(/,\s*$/, ''))),
       ];
     });
@@ -233,7 +250,11 @@ export function breakLines(tex: string, level: 1 | 2 | 3): string {
     lines = statements.flatMap((st) => statementLines(st.replace(/,\s*$/, '')));
     if (lines.length < 2 && level < 3) return tex;
   }
-  if (level === 3) lines = lines.flatMap(halve);
+  if (level === 3) {
+    // Only the long lines: the length of their TeX is a fair guess at their width.
+    const longest = Math.max(...lines.map((l) => l.length));
+    lines = lines.flatMap((l) => (l.length > 0.6 * longest ? halve(l) : [l]));
+  }
   if (lines.length < 2) return tex;
   return `\\begin{aligned} ${lines.join(' \\\\ ')} \\end{aligned}`;
 }

@@ -37,7 +37,9 @@ test('a word or an out-of-range number in a slider’s field gets a message ther
   await field.fill('200');
   await field.press('Enter');
   await expect(message).toHaveText('200 is outside the slider: type a number from −180 to 180.');
-  expect(await param(page, 'beta')).toBe(null);
+  // Longer than the URL's rest delay (250 ms): nothing was written, the link is still bare.
+  await page.waitForTimeout(400);
+  expect(await page.evaluate(() => location.hash)).toBe('#/gimbal');
   await expect(page.locator('.lesson-text')).not.toContainText('NaN');
   // Escape puts the value in use back, and the message goes.
   await field.press('Escape');

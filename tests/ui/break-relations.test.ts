@@ -70,3 +70,19 @@ describe('breaking an aligned formula further', () => {
     expect(() => assertTex(out)).not.toThrow();
   });
 });
+
+describe('breaking a chain inside an aligned line', () => {
+  it('puts each further relation of an aligned line on a line of its own at level 2', () => {
+    const tex = String.raw`\begin{aligned} u &= 0.188i \\ c\,u - s\,u^3 &= 0.750u + 0.250u = 0.188i + 0.282j \end{aligned}`;
+    expect(breakLines(tex, 2)).toBe(
+      String.raw`\begin{aligned} u &= 0.188i \\ c\,u - s\,u^3 &= 0.750u + 0.250u \\ &= 0.188i + 0.282j \end{aligned}`,
+    );
+  });
+
+  it('halves only the longest lines at level 3', () => {
+    const out = breakLines('a = 1 + 2 = 10.000 + 20.000 + 30.000 + 40.000', 3);
+    expect(out).toBe(
+      String.raw`\begin{aligned} a &= 1 + 2 \\ &= 10.000 + 20.000 \\ &\quad + 30.000 + 40.000 \end{aligned}`,
+    );
+  });
+});
