@@ -161,7 +161,7 @@ export async function compileLessonMarkdown(
       }
     });
 
-    visit(tree, (node) => {
+    visit(tree, (node, _index, parentNode) => {
       if (!isDirective(node)) return;
       const at = node.position?.start;
       const attrs = node.attributes ?? {};
@@ -237,8 +237,18 @@ export async function compileLessonMarkdown(
           const id = plainText(node).trim();
           attrs.id = id;
           idOf('id', 'live', Object.keys(parts.live));
+          // A value that is a whole paragraph is prose, not a number to pick out.
+          const parent = parentNode as MdNode | undefined;
+          const whole =
+            parent?.type === 'paragraph' &&
+            (parent as MdParent).children.every(
+              (c) => c === node || (c.type === 'text' && !(c as { value: string }).value.trim()),
+            );
           data.hName = 'span';
-          data.hProperties = { className: ['live'], [PLACEHOLDER_ATTRIBUTE.live]: id };
+          data.hProperties = {
+            className: whole ? ['live', 'live-block'] : ['live'],
+            [PLACEHOLDER_ATTRIBUTE.live]: id,
+          };
           data.hChildren = [{ type: 'text', value: parts.live[id]!(parts.defaults) }];
           return;
         }

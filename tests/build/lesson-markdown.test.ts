@@ -89,6 +89,11 @@ describe('lesson Markdown', () => {
     expect(out.html).toContain('<span class="live" data-live="norm">|q| = 2</span>');
   });
 
+  it('marks a live value that is a whole paragraph as a block of prose', async () => {
+    const out = await compile('Before.\n\n:live[norm]\n');
+    expect(out.html).toContain('<p><span class="live live-block" data-live="norm">');
+  });
+
   it('boxes a :::correction of the paper, and refuses an erratum id that ERRATA.md lacks', async () => {
     const { html } = await compile(
       ':::correction{erratum=E14}\n**Correction (E14).** It cannot.\n:::',
