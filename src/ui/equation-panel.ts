@@ -297,7 +297,8 @@ class MathArea {
     // and check when the block is laid out.
     if (this.element.checkVisibility?.({ contentVisibilityAuto: true }) === false) return;
     if (this.refit()) return;
-    const overflows = this.element.scrollWidth > this.element.clientWidth + 1;
+    // As axe counts it: a region one pixel too wide scrolls, and needs the keyboard.
+    const overflows = this.element.scrollWidth > this.element.clientWidth;
     // Taking a focused element out of the tab order would drop the focus to the page.
     if (!overflows && this.overflows !== false && document.activeElement === this.element) {
       // Once per focus, however many updates check while it lasts.
@@ -339,7 +340,8 @@ class MathArea {
   private refit(): boolean {
     const room = this.element.clientWidth;
     if (room === 0) return false;
-    const overflows = this.element.scrollWidth > room + 1;
+    // Even a pixel too wide makes a scroll region, which must then be reachable by keyboard.
+    const overflows = this.element.scrollWidth > room;
     // Only a formula that overflows is measured on every change; one drawn smaller is measured
     // to grow again only after a full render or a resize, not on each step of a drag.
     if (!overflows && (this.fit === 1 || !this.mayGrow)) return false;
@@ -348,11 +350,14 @@ class MathArea {
     if (!html) return false;
     const range = document.createRange();
     range.selectNodeContents(html);
-    const natural = range.getBoundingClientRect().width / this.fit;
+    // Overflowing, the scroll width is the formula's extent, overhangs included; otherwise
+    // only the drawn boxes tell how wide it is, a few pixels short of that.
+    const natural =
+      (overflows ? this.element.scrollWidth : range.getBoundingClientRect().width + 4) / this.fit;
     if (natural === 0) return false;
     const floor = room < NARROW_PX ? FIT_FLOOR_NARROW : FIT_FLOOR;
-    const want = Math.max(floor, Math.min(1, (room - 2) / natural));
-    if (want === floor && natural * floor > room - 2) {
+    const want = Math.max(floor, Math.min(1, (room - 1) / natural));
+    if (want === floor && natural * floor > room - 1) {
       // Too wide even at the floor: break it over more lines, the gentlest way that changes it.
       const now = this.tex;
       for (let level = this.wrapLevel + 1; level <= 3; level++) {

@@ -121,10 +121,11 @@ test.describe('equation panels', () => {
   test('a wide equation far down the page, not yet laid out, is reachable with the keyboard and says it scrolls once it is', async ({
     page,
   }) => {
-    await page.setViewportSize({ width: 1280, height: 500 });
-    // The default vectors: Eq 3 is a little wider than its panel.
-    await openLesson(page, 'cross-product');
-    const area = eq3Math(page);
+    // On a phone, case 3's substituted form is still wider than its panel once drawn as small as
+    // it may be and broken at its relations (at 1280 px every panel now fits).
+    await page.setViewportSize({ width: 390, height: 600 });
+    await openLesson(page, 'rotation-proof');
+    const area = page.locator('.lesson-text .eqp[data-eq="case3"] .eqp-math');
     await expect(area).toBeAttached();
     // Far below the view, its block is skipped (content-visibility), and it stays focusable.
     expect(await area.evaluate((e) => e.checkVisibility({ contentVisibilityAuto: true }))).toBe(

@@ -110,7 +110,7 @@ test.describe('lesson euler-matrices', () => {
     await openLesson(page, 'euler-matrices', { query: 'seq=XYZ&phi=0&theta2=0&psi=90' });
     await page.getByRole('button', { name: 'Use the airplane’s rotation' }).click();
     await expect(page.getByLabel('Axis β')).toHaveValue('0, 0, 1');
-    await expect(page.getByLabel('Angle α', { exact: true })).toHaveValue('90');
+    await expect(page.getByRole('slider', { name: 'Angle α', exact: true })).toHaveValue('90');
   });
 });
 

@@ -20,7 +20,7 @@ async function overflowing(page: Page): Promise<{ id: string; hidden: number }[]
       scroll: el.scrollWidth,
       client: el.clientWidth,
     }));
-    if (m.scroll > m.client + 1) wide.push({ id: m.id, hidden: 1 - m.client / m.scroll });
+    if (m.scroll > m.client) wide.push({ id: m.id, hidden: 1 - m.client / m.scroll });
   }
   return wide;
 }

@@ -135,7 +135,7 @@ test.describe('slerp lesson', () => {
     await expect(axis).toHaveAttribute('aria-invalid', 'true');
     // The field keeps the text and its message while the lesson redraws the keys' editors
     // around it (q₀'s angle moves with the focus still here).
-    await setSlider(page.getByLabel('q₀ angle', { exact: true }), 60);
+    await setSlider(page.getByRole('slider', { name: 'q₀ angle', exact: true }), 60);
     await expect(axis).toBeFocused();
     await expect(axis).toHaveValue('abc');
     await expect(error).toBeVisible();
