@@ -182,18 +182,18 @@ export function createSlider(options: SliderOptions): Slider {
   const head = document.createElement('div');
   head.className = 'control-head';
   head.append(label, output);
-  const row = document.createElement('div');
-  row.className = 'control-slider-row';
-  row.append(input);
-  if (withField) row.append(field, fieldName);
+  // After the range in the tab order, beside the label on screen (a grid, app/styles.css).
+  const box = document.createElement('span');
+  box.className = 'control-field';
+  if (withField) box.append(field, fieldName);
   if (withField && unit.trim()) {
     const u = document.createElement('span');
     u.className = 'control-unit';
     u.setAttribute('aria-hidden', 'true');
     u.textContent = unit.trim();
-    row.append(u);
+    box.append(u);
   }
-  element.append(head, row, error);
+  element.append(head, input, box, error);
   return {
     element,
     input,
