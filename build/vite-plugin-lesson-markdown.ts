@@ -5,6 +5,7 @@
  * symbolic forms and the live values. The module imports KaTeX's CSS (and its fonts) and the
  * panels' CSS, not KaTeX's JS: the text can be drawn before the lesson's code arrives.
  */
+import { readdirSync } from 'node:fs';
 import { dirname, join, relative } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { tsImport } from 'tsx/esm/api';
@@ -48,9 +49,10 @@ export function lessonMarkdown(): Plugin {
       const path = id.split('?')[0]!;
       if (!LESSON_MD.test(path)) return null;
       const dir = dirname(path);
-      // The parts and what they import decide what the text pre-renders: watch them too.
-      for (const name of ['parts.ts', 'state.ts', 'equations.ts'])
-        this.addWatchFile(join(dir, name));
+      // The parts and what they import (any module of the lesson's folder) decide what the text
+      // pre-renders: watch them too.
+      for (const name of readdirSync(dir))
+        if (name.endsWith('.ts')) this.addWatchFile(join(dir, name));
       const parts = await loadParts(dir);
       const compile = await loadCompiler();
       const compiled = await compile(source, {
