@@ -5,6 +5,9 @@
 import { displayDecimals, keyStep, parseTyped, stepBy } from './slider-model';
 import { setText } from './text';
 
+/** How long a dragged slider rests before its number field shows the new value, in ms. */
+const FIELD_SETTLE_MS = 200;
+
 let uid = 0;
 /** A document-unique id for label/description wiring. */
 export function uniqueId(prefix: string): string {
@@ -110,8 +113,20 @@ export function createSlider(options: SliderOptions): Slider {
       if (output.classList.contains('control-value-same') !== same)
         output.classList.toggle('control-value-same', same);
     }
-    // Never under the student's hands: a field being typed in keeps what was typed.
+    if (fieldLater) syncFieldLater();
+    else writeField(typed);
+  };
+  // Never under the student's hands: a field being typed in keeps what was typed.
+  const writeField = (typed: string): void => {
     if (withField && document.activeElement !== field && field.value !== typed) field.value = typed;
+  };
+  // While the range itself is dragged, the field beside it catches up once the drag pauses: a
+  // text field's new value is a layout of its own on every step of the drag.
+  let fieldLater = false;
+  let fieldTimer: ReturnType<typeof setTimeout> | undefined;
+  const syncFieldLater = (): void => {
+    clearTimeout(fieldTimer);
+    fieldTimer = setTimeout(() => writeField(minus(plain(current))), FIELD_SETTLE_MS);
   };
   const set = (value: number): void => {
     current = value;
@@ -125,7 +140,11 @@ export function createSlider(options: SliderOptions): Slider {
     show(value);
     options.onInput(value);
   };
-  input.addEventListener('input', () => report(Number(input.value)));
+  input.addEventListener('input', () => {
+    fieldLater = true;
+    report(Number(input.value));
+    fieldLater = false;
+  });
   input.addEventListener('keydown', (event) => {
     const dir =
       event.key === 'ArrowRight' || event.key === 'ArrowUp'
@@ -143,7 +162,9 @@ export function createSlider(options: SliderOptions): Slider {
     const next = Math.min(options.max, Math.max(options.min, stepBy(current, delta)));
     if (next === current) return;
     input.value = String(next);
+    fieldLater = true;
     report(next);
+    fieldLater = false;
   });
 
   const clearError = (): void => {

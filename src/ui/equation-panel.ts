@@ -240,6 +240,7 @@ class MathArea {
   private fit = 1;
   /** Something other than a number changed: a smaller formula may fit at a larger scale. */
   private mayGrow = false;
+  private refitTimer: ReturnType<typeof setTimeout> | undefined;
 
   show(asked: string): void {
     this.asked = asked;
@@ -340,6 +341,15 @@ class MathArea {
   private refit(): boolean {
     const room = this.element.clientWidth;
     if (room === 0) return false;
+    // Not during a drag: a new scale relays the panel out, and a new line break renders it
+    // afresh, which is the dearest thing a panel does. The numbers may overflow for a moment;
+    // the fit catches up once the controls rest.
+    const sincePatch = performance.now() - this.lastPatch;
+    if (sincePatch < SETTLE_MS) {
+      clearTimeout(this.refitTimer);
+      this.refitTimer = setTimeout(() => this.checkScroll(), SETTLE_MS - sincePatch + 20);
+      return false;
+    }
     // Even a pixel too wide makes a scroll region, which must then be reachable by keyboard.
     const overflows = this.element.scrollWidth > room;
     // Only a formula that overflows is measured on every change; one drawn smaller is measured
@@ -430,6 +440,7 @@ class MathArea {
     this.dropPendingMath();
     this.scrollCheck?.();
     this.scrollCheck = null;
+    clearTimeout(this.refitTimer);
     this.resizes?.disconnect();
     document.removeEventListener('contentvisibilityautostatechange', this.onRendered, true);
     document.fonts?.removeEventListener('loadingdone', this.onFonts);
