@@ -1,13 +1,13 @@
 /**
- * App benchmark: `npm run bench:app [-- --no-build] [--runs=N] [--only=id,id]`.
+ * App benchmark: `npm run bench:app [-- --no-build] [--runs=N] [--repeat=N] [--only=id,id] [--controls=re]`.
  * Builds, serves dist/ and drives the system Chromium through every lesson in the registry:
- *  - input: main-thread cost of one control input, p50/p95 over N inputs on the lesson's first
- *    range slider, 120 ms apart. From a Chromium trace, it is the busy time of the renderer main
- *    thread's top-level tasks (the input handlers, the animation-frame callbacks, style, layout,
- *    paint and commit, and anything else that runs) from the input until the next input; the idle
- *    wait for vsync is not busy time, so it is excluded. The render worker's drawing is on its own
- *    thread and not counted. Measured with a light trace; the same inputs traced with DevTools'
- *    timeline categories give the script share and, for comparison, that trace's p95.
+ *  - input: the main-thread CPU of one control input, for every range slider of the lesson and
+ *    for the first slider's number field, p50/p95 over N inputs 120 ms apart: the thread time of
+ *    every top-level task from the input until the next, traced with only `devtools.timeline` and
+ *    `toplevel`, as DEVELOPERS.md defines it. `--repeat=3` gives the median of three runs;
+ *    `--controls=<regex>` measures only the controls whose labels match; `--buttons=A|B` also
+ *    times clicks alternating between the buttons labelled A and B; `--query=id:k=v&…` opens
+ *    lesson `id` with those link settings.
  *  - animation: frame-to-frame times (p50/p95) and main-thread busy time per frame while the
  *    lesson's Play button runs, if it has one, and the frames per second the worker drew.
  *  - bytes: gzipped bytes transferred by a first visit (fresh browser context, empty cache).
@@ -20,6 +20,17 @@ import { startServer } from '../../tests/e2e/server.mjs';
 
 const args = process.argv.slice(2);
 const runs = Number(args.find((a) => a.startsWith('--runs='))?.slice(7) ?? 60);
+const repeat = Number(args.find((a) => a.startsWith('--repeat='))?.slice(9) ?? 1);
+const controlArg = args.find((a) => a.startsWith('--controls='))?.slice(11);
+const controlFilter = controlArg ? new RegExp(controlArg, 'iu') : null;
+// `--buttons=Next step →|← Previous step`: also time clicks alternating between two buttons.
+const buttonPairs = args
+  .filter((a) => a.startsWith('--buttons='))
+  .map((a) => a.slice(10).split('|'));
+// `--query=rotation-proof:nonpure=1`: open a lesson with these link settings.
+const queries = new Map(
+  args.filter((a) => a.startsWith('--query=')).map((a) => a.slice(8).split(/:(.*)/s).slice(0, 2)),
+);
 const only = args
   .find((a) => a.startsWith('--only='))
   ?.slice(7)
@@ -72,10 +83,31 @@ async function firstVisit(hash) {
   return { page, context, bytes, requests };
 }
 
-/** Runs in the page: N slider inputs, one every `gap` ms, each preceded by a user-timing mark. */
-function driveInputs([count, gap]) {
-  const slider = document.querySelector('.lesson-controls input[type="range"]');
+/** Runs in the page: the lesson's range sliders, each named by its label, and whether it has a number field. */
+function listSliders() {
+  return [...document.querySelectorAll('article input[type="range"]')].map((input) => {
+    const control = input.closest('.control-slider');
+    const label =
+      control?.querySelector('.control-label')?.textContent ??
+      input.getAttribute('aria-label') ??
+      input.id;
+    return {
+      label: label.replace(/\s+/g, ' ').trim(),
+      field: Boolean(control?.querySelector('.control-number')),
+    };
+  });
+}
+
+/**
+ * Runs in the page: `count` inputs on slider `index`, one every `gap` ms, as a drag or a key
+ * sends them (an `input` event on the range), or, with `field`, as a typed value committed in its
+ * number field (a `change` event). The values sweep the range in steps of 7 so each one differs.
+ */
+function driveInputs([index, field, count, gap]) {
+  const slider = document.querySelectorAll('article input[type="range"]')[index];
   if (!slider) return Promise.resolve(false);
+  slider.scrollIntoView({ block: 'center' });
+  const number = slider.closest('.control-slider')?.querySelector('.control-number');
   const min = Number(slider.min || 0);
   const max = Number(slider.max || 100);
   const step = slider.step && slider.step !== 'any' ? Number(slider.step) : (max - min) / 100;
@@ -87,64 +119,87 @@ function driveInputs([count, gap]) {
         setTimeout(() => resolve(true), gap);
         return;
       }
-      performance.mark(`bench-input-${i}`);
-      slider.value = String(min + ((i * 7 + 1) % steps) * step);
-      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      const value = String(min + ((i * 7 + 1) % steps) * step);
+      if (field && number) {
+        number.value = value;
+        number.dispatchEvent(new Event('change', { bubbles: true }));
+      } else {
+        slider.value = value;
+        slider.dispatchEvent(new Event('input', { bubbles: true }));
+      }
       i += 1;
       setTimeout(next, gap);
     };
-    setTimeout(next, gap);
+    setTimeout(next, gap * 2);
   });
 }
 
 /**
- * Input cost is measured twice. `toplevel` records each main-thread task and nothing else: that
- * pass gives the busy time. `devtools.timeline` (what DevTools' Performance panel records) also
- * names the work, which gives the script share, but it instruments every style, layout and paint
- * step (a layout walks the whole layout tree to count its objects), which adds 20–30 % here.
+ * Runs in the page: `count` clicks, one every `gap` ms, alternating between the buttons whose
+ * text is `a` and `b` (such as Next step and Previous step, so that each click changes something).
  */
-const LIGHT_CATEGORIES = ['toplevel', 'blink.user_timing'];
-const TRACE_CATEGORIES = [
-  'devtools.timeline',
-  'disabled-by-default-devtools.timeline',
-  'blink.user_timing',
-];
+function driveClicks([a, b, count, gap]) {
+  const find = (text) =>
+    [...document.querySelectorAll('article button')].find((el) => el.textContent.trim() === text);
+  const first = find(a);
+  const second = find(b);
+  if (!first || !second) return Promise.resolve(false);
+  first.scrollIntoView({ block: 'center' });
+  return new Promise((resolve) => {
+    let i = 0;
+    const next = () => {
+      if (i >= count) {
+        setTimeout(() => resolve(true), gap);
+        return;
+      }
+      (i % 2 === 0 ? first : second).click();
+      i += 1;
+      setTimeout(next, gap);
+    };
+    setTimeout(next, gap * 2);
+  });
+}
+
+/**
+ * The input cost, as DEVELOPERS.md defines it: traced with only `devtools.timeline` and
+ * `toplevel`, the thread time of every top-level task on the page's main thread from one input
+ * until the next. `ThreadControllerImpl::RunTask` and `RunTask` are the same task, nested, so only
+ * the outermost counts.
+ */
+const INPUT_CATEGORIES = ['devtools.timeline', 'toplevel'];
+const LIGHT_CATEGORIES = ['toplevel'];
 const TASK_NAMES = new Set(['RunTask', 'ThreadControllerImpl::RunTask']);
 
-/** The renderer main thread's top-level tasks, and the bench marks, from a Chromium trace. */
-function parseTrace(buffer) {
-  const events = JSON.parse(buffer.toString()).traceEvents ?? JSON.parse(buffer.toString());
-  const marks = events.filter(
-    (e) =>
-      typeof e.name === 'string' &&
-      e.name.startsWith('bench-input-') &&
-      (e.ph === 'R' || e.ph === 'I' || e.ph === 'n' || e.ph === 'b'),
+/** The page's main-thread top-level tasks, and the dispatches of `type` events, from a trace. */
+function parseTrace(buffer, type = 'input') {
+  const parsed = JSON.parse(buffer.toString());
+  const events = parsed.traceEvents ?? parsed;
+  const key = (e) => `${e.pid}:${e.tid}`;
+  const dispatches = events.filter(
+    (e) => e.ph === 'X' && e.name === 'EventDispatch' && e.args?.data?.type === type,
   );
-  // The page's renderer main thread: the one holding the marks, else the busiest CrRendererMain.
-  let main = marks[0] ? `${marks[0].pid}:${marks[0].tid}` : null;
+  // The page's main thread: the one that dispatched the inputs, else the busiest CrRendererMain.
+  let main = dispatches[0] ? key(dispatches[0]) : null;
   if (!main) {
     const renderers = new Set(
       events
         .filter(
           (e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain',
         )
-        .map((e) => `${e.pid}:${e.tid}`),
+        .map(key),
     );
     const counts = new Map();
-    for (const e of events) {
-      const key = `${e.pid}:${e.tid}`;
-      if (e.ph === 'X' && TASK_NAMES.has(e.name) && renderers.has(key))
-        counts.set(key, (counts.get(key) ?? 0) + 1);
-    }
+    for (const e of events)
+      if (e.ph === 'X' && TASK_NAMES.has(e.name) && renderers.has(key(e)))
+        counts.set(key(e), (counts.get(key(e)) ?? 0) + 1);
     main = [...counts.entries()].sort((a, b) => b[1] - a[1])[0]?.[0] ?? null;
   }
-  // The outermost task events (both names appear, nested, depending on the categories).
   const tasks = [];
   let end = -Infinity;
   for (const e of events
-    .filter((e) => e.ph === 'X' && TASK_NAMES.has(e.name) && `${e.pid}:${e.tid}` === main)
+    .filter((e) => e.ph === 'X' && TASK_NAMES.has(e.name) && key(e) === main)
     .sort((a, b) => a.ts - b.ts || (b.dur ?? 0) - (a.dur ?? 0))) {
-    // tdur: the thread's own CPU time in the task (without the time it waited for a core).
+    // tdur: the thread's own CPU time in the task, without the time it waited for a core.
     const span = {
       start: e.ts / 1000,
       end: (e.ts + (e.dur ?? 0)) / 1000,
@@ -154,36 +209,26 @@ function parseTrace(buffer) {
     tasks.push(span);
     end = span.end;
   }
-  // Script work: the input handlers and the animation-frame callbacks (the stage's WebGL draw).
-  const scripts = events
-    .filter(
-      (e) =>
-        e.ph === 'X' &&
-        (e.name === 'EventDispatch' || e.name === 'FireAnimationFrame') &&
-        `${e.pid}:${e.tid}` === main,
-    )
-    .map((e) => ({ start: e.ts / 1000, end: (e.ts + (e.dur ?? 0)) / 1000 }));
-  const markTimes = [...new Map(marks.map((m) => [m.name, m.ts / 1000])).entries()]
-    .sort((a, b) => Number(a[0].slice(12)) - Number(b[0].slice(12)))
-    .map(([, t]) => t);
-  return { tasks, scripts, markTimes };
+  const inputs = dispatches
+    .filter((e) => key(e) === main)
+    .map((e) => e.ts / 1000)
+    .sort((a, b) => a - b);
+  return { tasks, inputs };
 }
 
-/** Busy time per input: the tasks from the one holding the mark until `window` ms later. */
-function inputCosts({ tasks, scripts, markTimes }, window) {
-  const within = (list, t) =>
-    list
-      .filter((span) => span.end >= t && span.start < t + window)
-      .reduce((sum, span) => sum + (span.end - span.start), 0);
-  const cpu = (t) =>
-    tasks
-      .filter((span) => span.end >= t && span.start < t + window)
-      .reduce((sum, span) => sum + span.cpu, 0);
-  return markTimes.map((t) => ({
-    total: within(tasks, t),
-    cpu: cpu(t),
-    script: within(scripts, t),
-  }));
+/**
+ * Thread time per input: every task from the one that dispatched the input until the one that
+ * dispatches the next (the last input's window is `gap` ms).
+ */
+function inputCosts({ tasks, inputs }, gap) {
+  const startOf = (t) => tasks.find((task) => task.start <= t && t <= task.end)?.start ?? t;
+  const starts = inputs.map(startOf);
+  return starts.map((from, i) => {
+    const to = starts[i + 1] ?? from + gap;
+    return tasks
+      .filter((task) => task.start >= from && task.start < to)
+      .reduce((sum, task) => sum + task.cpu, 0);
+  });
 }
 
 /** Runs in the page: frame-to-frame intervals for `seconds` while an animation plays. */
@@ -203,6 +248,7 @@ function frameIntervals(seconds) {
 }
 
 const rows = [];
+const controlRows = [];
 const home = await firstVisit('');
 rows.push({ page: 'home (#/)', bytes: home.bytes, requests: home.requests });
 await home.context.close();
@@ -219,7 +265,8 @@ const ids = await (async () => {
 })();
 
 for (const id of ids.filter((x) => !only || only.includes(x))) {
-  const { page, context, bytes, requests } = await firstVisit(`#/${id}`);
+  const query = queries.get(id);
+  const { page, context, bytes, requests } = await firstVisit(`#/${id}${query ? `?${query}` : ''}`);
   const row = { page: id, bytes, requests };
   const gap = 120;
   // The figure draws in a render worker: start once it has shown its first frame.
@@ -228,33 +275,38 @@ for (const id of ids.filter((x) => !only || only.includes(x))) {
     .waitFor({ timeout: 10_000 })
     .catch(() => undefined);
   await page.waitForTimeout(500);
-  const measure = async (categories) => {
-    await browser.startTracing(page, { categories });
-    const drove = await page.evaluate(driveInputs, [runs, gap]);
-    const trace = parseTrace(await browser.stopTracing());
-    return drove && trace.markTimes.length > 0 ? inputCosts(trace, gap - 10) : null;
-  };
-  const light = await measure(LIGHT_CATEGORIES);
-  const timeline = await measure(TRACE_CATEGORIES);
-  if (light && timeline) {
-    const totals = light.map((c) => c.total);
-    const scripts = timeline.map((c) => c.script);
-    row.inputP50 = quantile(totals, 0.5);
-    row.inputP95 = quantile(totals, 0.95);
-    row.cpuP50 = quantile(
-      light.map((c) => c.cpu),
-      0.5,
-    );
-    row.cpuP95 = quantile(
-      light.map((c) => c.cpu),
-      0.95,
-    );
-    row.tracedP95 = quantile(
-      timeline.map((c) => c.total),
-      0.95,
-    );
-    row.scriptP50 = quantile(scripts, 0.5);
-    row.scriptP95 = quantile(scripts, 0.95);
+  // Every slider of the lesson, and the first slider's number field typed into.
+  const sliders = await page.evaluate(listSliders);
+  const jobs = sliders.map((slider, index) => ({ index, label: slider.label, field: false }));
+  if (sliders[0]?.field)
+    jobs.push({ index: 0, label: `${sliders[0].label} [typed in its field]`, field: true });
+  for (const pair of buttonPairs)
+    jobs.push({ pair, label: `buttons ${pair.join(' / ')}`, field: false });
+  for (const job of jobs.filter((j) => !controlFilter || controlFilter.test(j.label))) {
+    const p95s = [];
+    const p50s = [];
+    for (let r = 0; r < repeat; r += 1) {
+      await browser.startTracing(page, { categories: INPUT_CATEGORIES });
+      const drove = job.pair
+        ? await page.evaluate(driveClicks, [...job.pair, runs, gap])
+        : await page.evaluate(driveInputs, [job.index, job.field, runs, gap]);
+      const type = job.pair ? 'click' : job.field ? 'change' : 'input';
+      const trace = parseTrace(await browser.stopTracing(), type);
+      if (!drove || trace.inputs.length !== runs) {
+        console.error(`${id}: ${job.label}: saw ${trace.inputs.length} of ${runs} inputs`);
+        continue;
+      }
+      const costs = inputCosts(trace, gap);
+      p50s.push(quantile(costs, 0.5));
+      p95s.push(quantile(costs, 0.95));
+    }
+    controlRows.push({
+      page: id,
+      control: job.label,
+      p50: quantile(p50s, 0.5),
+      p95: quantile(p95s, 0.5),
+      spread: p95s.length > 1 ? `${ms(Math.min(...p95s))}–${ms(Math.max(...p95s))}` : '',
+    });
   }
   const play = page
     .locator('.lesson-controls button[aria-pressed], .lesson-controls button')
@@ -293,12 +345,6 @@ const header = [
   'page',
   'first visit (gz)',
   'requests',
-  'input p50 ms',
-  'input p95 ms',
-  'input CPU p50 / p95 ms',
-  'input p95 ms (timeline trace)',
-  'script p50 ms',
-  'script p95 ms',
   'anim frame p50 ms',
   'anim frame p95 ms',
   'frames > 20 ms',
@@ -309,32 +355,45 @@ const table = rows.map((r) => [
   r.page,
   `${kb(r.bytes)} KB`,
   String(r.requests),
-  ms(r.inputP50),
-  ms(r.inputP95),
-  `${ms(r.cpuP50)} / ${ms(r.cpuP95)}`,
-  ms(r.tracedP95),
-  ms(r.scriptP50),
-  ms(r.scriptP95),
   ms(r.frameP50),
   ms(r.frameP95),
   Number.isFinite(r.framesOver20) ? `${(100 * r.framesOver20).toFixed(1)}%` : '–',
   ms(r.workPerFrame),
   Number.isFinite(r.drawnFps) ? r.drawnFps.toFixed(1) : '–',
 ]);
-const widths = header.map((h, i) => Math.max(h.length, ...table.map((row) => row[i].length)));
-const line = (cells) => `| ${cells.map((c, i) => c.padEnd(widths[i])).join(' | ')} |`;
+const print = (head, body) => {
+  const widths = head.map((h, i) => Math.max(h.length, ...body.map((row) => row[i].length)));
+  const line = (cells) => `| ${cells.map((c, i) => c.padEnd(widths[i])).join(' | ')} |`;
+  console.log(line(head));
+  console.log(`|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`);
+  for (const row of body) console.log(line(row));
+};
 console.log(
   `Load average ${loadavg()
     .map((v) => v.toFixed(1))
     .join(' ')} on ${cpus().length} CPUs.`,
 );
 console.log(
-  `Quaternion Lab app benchmark: Chromium ${browser.version?.() ?? ''} headless (SwiftShader WebGL), ${runs} inputs per lesson, 1280×800`,
+  `Quaternion Lab app benchmark: Chromium ${browser.version?.() ?? ''} headless (SwiftShader WebGL), 1280×800`,
 );
-console.log(line(header));
-console.log(`|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`);
-for (const row of table) console.log(line(row));
+console.log('');
+print(header, table);
+console.log('anim = while the lesson’s Play button runs (– = the lesson has no Play button).');
+console.log('');
 console.log(
-  'input = main-thread busy time (top-level tasks in a light `toplevel` Chromium trace) from the input event until the next input; idle time waiting for vsync is not counted, nor the render worker’s drawing. input CPU = the main thread’s own CPU time in those tasks (on 2 cores it also waits while the render worker and the GPU process run). timeline trace = the same with DevTools’ timeline categories, which instrument every layout and paint. script = input handlers + animation-frame callbacks (incl. the scene’s mirror for the worker) alone, from the timeline trace.',
+  `Input cost: main-thread CPU per control input, ${runs} inputs 120 ms apart${repeat > 1 ? `, median of ${repeat} runs (range of the p95s)` : ''}.`,
 );
-console.log('anim = while the lesson’s Play button runs (– = the lesson has no Play button yet).');
+print(
+  ['lesson', 'control', 'CPU p50 ms', 'CPU p95 ms', ...(repeat > 1 ? ['p95 range'] : []), '≤ 8 ms'],
+  controlRows.map((r) => [
+    r.page,
+    r.control,
+    ms(r.p50),
+    ms(r.p95),
+    ...(repeat > 1 ? [r.spread] : []),
+    r.p95 <= 8 ? 'yes' : 'no',
+  ]),
+);
+console.log(
+  'CPU = the thread time (tdur) of every top-level task (ThreadControllerImpl::RunTask, outermost) on the page’s main thread from the task that dispatches the input until the one that dispatches the next, traced with only devtools.timeline and toplevel (DEVELOPERS.md). The render worker’s drawing is on its own thread and not counted.',
+);
