@@ -48,7 +48,8 @@ if (!args.includes('--no-build')) {
   if (build.status !== 0) process.exit(build.status ?? 1);
 }
 
-const server = await startServer({ port: 0 });
+// QL_OUT_DIR: a second build side by side (vite.config.ts writes there too).
+const server = await startServer({ port: 0, dist: process.env.QL_OUT_DIR ?? 'dist' });
 const base = `http://127.0.0.1:${server.address().port}/course/quaternions/`;
 const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
 

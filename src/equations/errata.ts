@@ -54,6 +54,11 @@ export const LESSON_PARAMS: Readonly<Record<LessonId, Readonly<Record<string, st
     u: 'axis x,y,z',
     q: 'vector x,y,z (the pure quaternion rotated)',
     case: '1, 2 or 3 (the proof case)',
+    step: 'the line of the case’s proof, from 1',
+    neg: '1 to use −r (the double cover)',
+    nonpure: '1 to give u a scalar part s',
+    s: 'the scalar part of u, from −0.9 to 0.9',
+    p: 'quaternion w,x,y,z for the polar form (Thm 2.2.1)',
   },
   'euler-matrices': {
     theta: 'θ in degrees for §3.1 R_x, R_y, R_z',

@@ -116,15 +116,15 @@ test.describe('rotation-proof lesson', () => {
     page,
   }) => {
     await openLesson(page, 'rotation-proof');
-    await page.getByRole('button', { name: 'Case 1: q = u' }).click();
-    await expect(page.getByRole('button', { name: 'Case 1: q = u' })).toHaveAttribute(
-      'aria-pressed',
+    await page.getByRole('tab', { name: 'Case 1: q = u' }).click();
+    await expect(page.getByRole('tab', { name: 'Case 1: q = u' })).toHaveAttribute(
+      'aria-selected',
       'true',
     );
     await expect(page.locator('input[name="q-x"]')).toBeDisabled();
     await expect(page.locator('.rp-readout')).toContainText('none: this q lies along u');
     await expect(page.locator('.scene-label', { hasText: 'q = u' })).toBeVisible();
-    await page.getByRole('button', { name: 'Case 2: q ⟂ u' }).click();
+    await page.getByRole('tab', { name: 'Case 2: q ⟂ u' }).click();
     await expect(page.locator('input[name="q-x"]')).toBeEnabled();
     await expect(page.locator('.scene-label', { hasText: '2θ =' })).toBeVisible();
     await expect.poll(() => page.evaluate(() => location.hash)).toContain('case=2');
@@ -136,8 +136,8 @@ test.describe('rotation-proof lesson', () => {
     await openLesson(page, 'rotation-proof', {
       query: 'theta=30&u=0,0,1&q=1,0,0&case=2&eq=thm222',
     });
-    await expect(page.getByRole('button', { name: 'Case 2: q ⟂ u' })).toHaveAttribute(
-      'aria-pressed',
+    await expect(page.getByRole('tab', { name: 'Case 2: q ⟂ u' })).toHaveAttribute(
+      'aria-selected',
       'true',
     );
     const case2 = panel(page, 'case2');
@@ -152,6 +152,114 @@ test.describe('rotation-proof lesson', () => {
     await openLesson(page, 'rotation-proof', { query: 'u=0,0,0&theta=45' });
     await expect(page.locator('.notice-url')).toContainText('u=0,0,0');
     await expect(page.locator('.rp-readout')).toContainText('(2θ = 90.0°)');
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+
+  const stepPanel = (page: Page) => page.locator('.rp-step-panel figure.eqp');
+
+  test('Next and Previous step walk through a case: the panel, its check, the figure and the URL follow', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof', { query: 'theta=30&u=0,0,1&q=1,0,0&case=2' });
+    await expect(stepPanel(page)).toContainText('Case 2, line 1 of 6');
+    await expect(stepPanel(page)).toContainText('Expand into four terms');
+    await expect(page.locator('.scene-label.rp-term', { hasText: '−sin²θ uqu' })).toBeVisible();
+    const drawn = await frames(page);
+    const next = page.getByRole('button', { name: 'Next step →' });
+    await next.click();
+    await expect(stepPanel(page)).toContainText('Case 2, line 2 of 6');
+    await expect(stepPanel(page).locator('.eqp-check')).toContainText('✓ holds');
+    await expect(page.locator('.scene-label.rp-term', { hasText: 'u × q' })).toBeVisible();
+    await expect(page.locator('.scene-label.rp-term', { hasText: '−sin²θ uqu' })).toBeHidden();
+    await expect.poll(() => frames(page)).toBeGreaterThan(drawn);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('step=2');
+    for (let i = 0; i < 4; i++) await next.click();
+    await expect(stepPanel(page)).toContainText('Case 2, line 6 of 6');
+    await expect(next).toHaveAttribute('aria-disabled', 'true');
+    await expect(page.locator('.scene-label.rp-term', { hasText: 'sin 2θ (u × q)' })).toBeVisible();
+    await page.getByRole('button', { name: '← Previous step' }).click();
+    await expect(stepPanel(page)).toContainText('The middle terms add');
+    // A new case starts at its first line.
+    await page.getByRole('tab', { name: 'Case 1: q = u' }).click();
+    await expect(stepPanel(page)).toContainText('Case 1, line 1 of 3');
+  });
+
+  test('a link with case=2&step=3 reopens that line, and the tabs move with the arrow keys', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof', { query: 'case=2&step=3' });
+    await expect(stepPanel(page)).toContainText('qu = −u × q');
+    await expect(stepPanel(page).locator('.eqp-check')).toContainText('✓ holds');
+    const tab = page.getByRole('tab', { name: 'Case 2: q ⟂ u' });
+    await tab.focus();
+    await page.keyboard.press('ArrowRight');
+    const three = page.getByRole('tab', { name: 'Case 3: any q' });
+    await expect(three).toHaveAttribute('aria-selected', 'true');
+    await expect(three).toBeFocused();
+    await expect(stepPanel(page)).toContainText('Case 3, line 1 of 4');
+  });
+
+  test('−r leaves the image where it is, and the polar form reads it as 180° − θ about −u', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof', { query: 'theta=30&u=0,0,1&q=1,0,0' });
+    // The readout's rows: r, q, Rq, the turn.
+    const r = page.locator('.rp-readout dd').nth(0);
+    const image = page.locator('.rp-readout dd').nth(2);
+    const before = await image.textContent();
+    const rBefore = await r.textContent();
+    const negate = page.getByRole('button', { name: 'Use −r' });
+    await negate.click();
+    await expect(negate).toHaveAttribute('aria-pressed', 'true');
+    await expect(panel(page, 'thm221')).toContainText('150° about −u');
+    await expect(panel(page, 'thm222').locator('.eqp-check')).toContainText('✓ holds');
+    await expect(page.locator('.rp-cover-readout')).toContainText('−r sits at 420');
+    await expect(r).not.toHaveText(rBefore ?? '');
+    await expect(image).toHaveText(before ?? '');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('neg=1');
+  });
+
+  test('a link’s θ above 180° is read as −r, with a note at the θ slider', async ({ page }) => {
+    await openLesson(page, 'rotation-proof', { query: 'theta=210' });
+    await expect(page.locator('.rp-theta .rp-help')).toContainText('read as −r with θ = 30°');
+    await expect(page.getByRole('button', { name: 'Use −r' })).toHaveAttribute(
+      'aria-pressed',
+      'true',
+    );
+    await expect(page.locator('input[name="theta"]')).toHaveValue('30');
+  });
+
+  test('a non-pure u breaks the lines that need u pure, and the rotation is no longer one', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof', { query: 'theta=35&case=1&step=2' });
+    await expect(stepPanel(page).locator('.eqp-check')).toContainText('✓ holds');
+    await page.getByRole('button', { name: 'Give u a scalar part (not pure)' }).click();
+    await expect(stepPanel(page).locator('.eqp-check')).toContainText('✗ fails');
+    await expect(stepPanel(page)).toContainText('uses u² = −1');
+    await expect(panel(page, 'thm222').locator('.eqp-check')).toContainText('✗ fails');
+    const length = page.locator('[data-live="lengthResidual"]');
+    await expect(length).not.toHaveText(/^(0|−?0\.00)$/);
+    await expect(page.locator('input[name="u-scalar"]')).toBeVisible();
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('nonpure=1');
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+
+  test('the polar form takes any typed quaternion, and refuses zero and bad text at the field', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof');
+    const field = page.getByLabel('p, any quaternion');
+    const any = panel(page, 'polar-any');
+    await field.fill('0 + 3i + 0j + 4k');
+    await expect(any.locator('.eqp-math')).toContainText('5.00');
+    await expect(any.locator('.eqp-check')).toContainText('✓ holds');
+    await field.fill('0');
+    await expect(page.getByText('p = 0 has no polar form')).toBeVisible();
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(any.locator('.eqp-math')).toContainText('5.00');
+    await field.fill('1 + 2x');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
     await expect(page.locator('body')).not.toContainText('NaN');
   });
 });

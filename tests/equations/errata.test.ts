@@ -23,10 +23,7 @@ import {
 } from '../../src/equations';
 import { quat, vec3 } from '../../src/math';
 import { case2View, case3View } from '../../src/lessons/rotation-proof/equations';
-import {
-  DEFAULT_STATE as PROOF_DEFAULT,
-  schema as proofSchema,
-} from '../../src/lessons/rotation-proof/state';
+import { fromParams, schema as proofSchema } from '../../src/lessons/rotation-proof/state';
 import { negativeView } from '../../src/lessons/euler-matrices/equations';
 import {
   rotationOf,
@@ -79,7 +76,7 @@ function linkedView(equation: string, p: Readonly<Record<string, string>>): Equa
       return lockedR(deg(p.alpha), deg(p.gamma));
     case 'case2':
     case 'case3': {
-      const proof = { ...PROOF_DEFAULT, ...readParams(proofSchema, new URLSearchParams(p)).values };
+      const proof = fromParams(readParams(proofSchema, new URLSearchParams(p)).values);
       return equation === 'case2' ? case2View(proof) : case3View(proof);
     }
     case 's33-neg': {

@@ -1,29 +1,32 @@
 /**
- * The rotation-proof controls under the figure: the case selector and its note, θ with Play, the
- * axis u (presets, azimuth, elevation) and the three sliders of q. They show a {@link ProofState}
- * and report every change through `set`; the lesson owns the state.
+ * The rotation-proof controls: the walk through the proof (the case tabs, the line on show and
+ * Previous / Next step, which the reading column holds), and under the figure θ with Play and the
+ * −r switch, the axis u (presets, azimuth, elevation,
+ * and the switch that makes it non-pure) and the three sliders of q. They show a
+ * {@link ProofState} and report every change through `set`; the lesson owns the state.
  */
 import { formatPlain } from '../../equations';
 import { vec3 } from '../../math';
 import type { Vec3 } from '../../math';
-import { createSlider, type Slider } from '../../ui/controls';
+import { createSlider, uniqueId, type Slider } from '../../ui/controls';
 import { COLORS } from './scene';
 import {
   AXIS_PRESETS,
   CASES,
   Q_MAX,
   Q_MIN,
+  STEP_COUNTS,
+  S_MAX,
   axisAngles,
   axisFromAngles,
   caseNote,
   turnOf,
-  wrapDegrees,
   type ProofCase,
   type ProofState,
 } from './state';
 
 /** The slider group the student is dragging: `show` leaves its thumbs where they are. */
-export type KeepSlider = 'theta' | 'axis' | 'q';
+export type KeepSlider = 'theta' | 'axis' | 'q' | 's';
 
 export interface ProofControlsOptions {
   /** The lesson's current state. */
@@ -32,10 +35,18 @@ export interface ProofControlsOptions {
   readonly set: (next: ProofState, keep?: KeepSlider) => void;
   /** The stage's frame loop (Play): `frame` runs until the returned function is called. */
   readonly animate: (frame: (dtSeconds: number) => boolean) => () => void;
+  /** `prefers-reduced-motion`: Play steps θ instead of sweeping it. */
+  readonly reducedMotion: boolean;
+  /** What the link said that had to be read another way (θ above 180°), shown at the θ slider. */
+  readonly linkNote?: string | null;
 }
 
 export interface ProofControls {
   readonly element: HTMLElement;
+  /** The case tabs, the note, Previous / Next step and the line's panel, for the lesson to place. */
+  readonly walk: HTMLElement;
+  /** The box in {@link walk} where the lesson mounts the panel of the line on show. */
+  readonly stepHost: HTMLElement;
   /** Shows `state`: thumbs (except the group in `keep`), pressed buttons, the note and hints. */
   show(state: ProofState, keep?: KeepSlider): void;
   /** Pauses Play. */
@@ -77,26 +88,77 @@ export function createProofControls(
   const element = document.createElement('div');
   element.className = 'rp-controls';
 
-  // ---------------------------------------------------------------- the case and its note
+  // ---------------------------------------------------------------- the case tabs and the step
   const caseRow = document.createElement('div');
   caseRow.className = 'rp-cases';
-  caseRow.setAttribute('role', 'group');
+  caseRow.setAttribute('role', 'tablist');
   caseRow.setAttribute('aria-label', 'Proof case shown in the figure');
-  const caseButtons = CASES.map((c) => {
-    const b = toggle(CASE_LABELS[c], () => set({ ...get(), case: c }));
+  const panelId = uniqueId('rp-case-panel');
+  const pick = (c: ProofCase): void => {
+    const state = get();
+    if (state.case !== c) set({ ...state, case: c, step: 1 });
+  };
+  const caseButtons = CASES.map((c, i) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'control-toggle';
+    b.textContent = CASE_LABELS[c];
+    b.id = `${panelId}-tab-${c}`;
     b.dataset.case = c;
+    b.setAttribute('role', 'tab');
+    b.setAttribute('aria-controls', panelId);
+    b.addEventListener('click', () => pick(c));
+    // The tab pattern: arrows move between the cases (and pick them), Home and End go to the ends.
+    b.addEventListener('keydown', (event) => {
+      const to =
+        event.key === 'ArrowRight' || event.key === 'ArrowDown'
+          ? (i + 1) % CASES.length
+          : event.key === 'ArrowLeft' || event.key === 'ArrowUp'
+            ? (i + CASES.length - 1) % CASES.length
+            : event.key === 'Home'
+              ? 0
+              : event.key === 'End'
+                ? CASES.length - 1
+                : -1;
+      if (to < 0) return;
+      event.preventDefault();
+      pick(CASES[to]!);
+      caseButtons[to]!.focus();
+    });
     caseRow.append(b);
     return b;
   });
+  const casePanel = document.createElement('div');
+  casePanel.className = 'rp-case-panel';
+  casePanel.id = panelId;
+  casePanel.setAttribute('role', 'tabpanel');
   const note = document.createElement('p');
   note.className = 'rp-note';
   note.setAttribute('role', 'status');
+  const stepRow = document.createElement('div');
+  stepRow.className = 'rp-steps';
+  const prevStep = toggle('← Previous step', () => {
+    const state = get();
+    if (state.step > 1) set({ ...state, step: state.step - 1 });
+  });
+  const nextStep = toggle('Next step →', () => {
+    const state = get();
+    if (state.step < STEP_COUNTS[state.case]) set({ ...state, step: state.step + 1 });
+  });
+  prevStep.className = nextStep.className = 'control-button rp-step-button';
+  const stepCount = document.createElement('span');
+  stepCount.className = 'rp-step-count';
+  stepCount.setAttribute('aria-live', 'polite');
+  stepRow.append(prevStep, stepCount, nextStep);
+  const stepHost = document.createElement('div');
+  stepHost.className = 'rp-step-panel';
+  casePanel.append(note, stepRow, stepHost);
 
   // ---------------------------------------------------------------- θ, and Play
   const thetaSlider = createSlider({
     label: 'θ in r = cos θ + u sin θ',
     min: 0,
-    max: 360,
+    max: 180,
     step: 1,
     value: Math.round(initial.theta),
     name: 'theta',
@@ -120,15 +182,37 @@ export function createProofControls(
     play.setAttribute('aria-pressed', 'true');
     play.textContent = 'Pause';
     // 20° of θ (40° of rotation) per second: one full turn of R in 9 s.
+    // With reduced motion θ steps by 15° twice a second instead of sweeping.
+    let held = 0;
     stopPlay = options.animate((dt) => {
       const state = get();
-      set({ ...state, theta: wrapDegrees(state.theta + 20 * dt) });
+      let theta = state.theta;
+      if (options.reducedMotion) {
+        held += dt;
+        if (held < 0.5) return true;
+        held = 0;
+        theta = Math.floor(theta / 15 + 1e-9) * 15 + 15;
+      } else {
+        theta += 20 * dt;
+      }
+      // Past 180°, r(θ) = −r(θ − 180°): go on with −r, so that r runs on smoothly and returns
+      // to itself only after two whole turns of the figure.
+      if (theta >= 180) set({ ...state, theta: theta - 180, neg: !state.neg });
+      else set({ ...state, theta });
       return true;
     });
   });
+  const negate = toggle('Use −r', () => set({ ...get(), neg: !get().neg }));
+  negate.classList.add('rp-negate');
   const thetaRow = document.createElement('div');
   thetaRow.className = 'rp-theta';
-  thetaRow.append(thetaSlider.element, play);
+  thetaRow.append(thetaSlider.element, play, negate);
+  const linkNote = document.createElement('p');
+  linkNote.className = 'rp-help';
+  linkNote.setAttribute('role', 'status');
+  linkNote.textContent = options.linkNote ?? '';
+  linkNote.hidden = !options.linkNote;
+  thetaRow.append(linkNote);
 
   // ---------------------------------------------------------------- the axis u
   const axisBox = group(COLORS.axis, 'Axis u (unit)');
@@ -168,7 +252,26 @@ export function createProofControls(
       setAxis();
     },
   });
-  axisBox.append(axisPresetRow, azimuthSlider.element, elevationSlider.element);
+  const nonPure = toggle('Give u a scalar part (not pure)', () =>
+    set({ ...get(), nonPure: !get().nonPure }),
+  );
+  nonPure.classList.add('rp-nonpure');
+  const sSlider = createSlider({
+    label: 's, the scalar part of u (|u| stays 1)',
+    min: -S_MAX,
+    max: S_MAX,
+    step: 0.05,
+    value: initial.s,
+    name: 'u-scalar',
+    onInput: (value) => set({ ...get(), s: value }, 's'),
+  });
+  axisBox.append(
+    axisPresetRow,
+    azimuthSlider.element,
+    elevationSlider.element,
+    nonPure,
+    sSlider.element,
+  );
 
   // ---------------------------------------------------------------- the vector q
   const qBox = group(COLORS.q, 'q = xi + yj + zk');
@@ -200,7 +303,11 @@ export function createProofControls(
   qHint.className = 'rp-help';
   qBox.append(qHint);
 
-  element.append(caseRow, note, thetaRow, axisBox, qBox);
+  // The walk through the proof: the reading column places it beside its text.
+  const walk = document.createElement('div');
+  walk.className = 'rp-walk';
+  walk.append(caseRow, casePanel);
+  element.append(thetaRow, axisBox, qBox);
 
   const show = (state: ProofState, keep?: KeepSlider): void => {
     if (keep !== 'theta') thetaSlider.set(Math.round(state.theta));
@@ -211,7 +318,21 @@ export function createProofControls(
     }
     if (keep !== 'q') for (const { axis, slider } of qSliders) slider.set(state.q[axis]);
     note.textContent = caseNote(state);
-    caseButtons.forEach((b, i) => b.setAttribute('aria-pressed', String(CASES[i] === state.case)));
+    caseButtons.forEach((b, i) => {
+      const on = CASES[i] === state.case;
+      b.setAttribute('aria-selected', String(on));
+      b.tabIndex = on ? 0 : -1;
+    });
+    casePanel.setAttribute('aria-labelledby', `${panelId}-tab-${state.case}`);
+    const steps = STEP_COUNTS[state.case];
+    stepCount.textContent = `Line ${state.step} of ${steps}`;
+    // aria-disabled, not disabled: a disabled button drops the keyboard focus on the last step.
+    prevStep.setAttribute('aria-disabled', String(state.step <= 1));
+    nextStep.setAttribute('aria-disabled', String(state.step >= steps));
+    negate.setAttribute('aria-pressed', String(state.neg));
+    nonPure.setAttribute('aria-pressed', String(state.nonPure));
+    sSlider.element.hidden = !state.nonPure;
+    if (keep !== 's') sSlider.set(state.s);
     for (const { preset, button } of axisButtons)
       button.setAttribute('aria-pressed', String(close(preset.u, state.u)));
     const inCase1 = state.case === '1';
@@ -224,5 +345,5 @@ export function createProofControls(
     qHint.hidden = qHint.textContent === '';
   };
 
-  return { element, show, stop };
+  return { element, walk, stepHost, show, stop };
 }

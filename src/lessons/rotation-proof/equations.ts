@@ -11,13 +11,24 @@ import {
   pureTex,
   quatTex,
   thm221,
-  thm222,
   vecDistance,
   type EquationView,
 } from '../../equations';
-import { add3, cross, dot3, length, multiply, pure, scale3, vectorPart } from '../../math';
+import {
+  add3,
+  applyMatrix,
+  cross,
+  dot3,
+  length,
+  multiply,
+  pure,
+  rotateVector,
+  scale3,
+  toMatrix,
+  vectorPart,
+} from '../../math';
 import type { Vec3 } from '../../math';
-import { applyR, caseVector, decompose, rad, rotor, type ProofState } from './state';
+import { applyR, caseVector, decompose, rad, rodrigues, rotor, type ProofState } from './state';
 
 const T = String.raw;
 
@@ -25,28 +36,106 @@ function vecScale(...vs: readonly Vec3[]): number {
   return Math.max(0, ...vs.flatMap((v) => [Math.abs(v.x), Math.abs(v.y), Math.abs(v.z)]));
 }
 
-/** Thm 2.2.1 on r: its polar form, recovered by the math module's `toPolar`. */
+/** Thm 2.2.1 on the figure's r: its polar form, recovered by the math module's `toPolar`. */
 export function polarView(s: ProofState): EquationView {
-  const view = thm221(rotor(s));
-  const notes = [...(view.notes ?? [])];
-  if (s.theta > 180) {
+  const r = rotor(s);
+  const view = thm221(r);
+  const asR = (tex: string): string => tex.replaceAll(T`\mathbf{q}`, T`\mathbf{r}`);
+  const notes = ['u is a pure unit quaternion and θ ∈ [0, π]; the figure’s r has |r| = 1.'];
+  if (s.neg) {
     notes.push(
-      `θ = ${formatPlain(s.theta)}° is above 180°, so the polar form reads the same r with θ′ = ${formatPlain(360 - s.theta)}° about −u: the same rotation (erratum E12: −r is not the opposite rotation).`,
+      `−r = cos(180° − θ) + (−u) sin(180° − θ): its polar form has θ′ = ${formatPlain(180 - s.theta)}° about −u, a turn of ${formatPlain(360 - 2 * s.theta)}° about −u, which is the same rotation as ${formatPlain(2 * s.theta)}° about u (erratum E12: the paper calls −q the opposite rotation).`,
     );
   }
-  return { ...view, notes };
-}
-
-/** Thm 2.2.2 on the vector the figure shows (the selected case's q). */
-export function theoremView(s: ProofState): EquationView {
-  const view = thm222(rotor(s), pure(caseVector(s).vector));
+  if (s.nonPure) {
+    notes.push(
+      `u is not pure here (scalar part s = ${formatPlain(s.s)}), so r = (cos θ + s sin θ) + … and |r|² = 1 + s sin 2θ = ${formatPlain(rNorm2(s), 4)}: the polar form reads a different θ and a unit u of its own.`,
+    );
+  }
   return {
     ...view,
+    title: 'Polar form of the figure’s r',
+    symbolic: asR(view.symbolic),
+    substituted: asR(view.substituted),
+    notes,
+  };
+}
+
+/** Thm 2.2.1 on any typed quaternion p (never zero: the field refuses it). */
+export function polarAnyView(s: ProofState): EquationView {
+  const view = thm221(s.p);
+  const asP = (tex: string): string => tex.replaceAll(T`\mathbf{q}`, T`\mathbf{p}`);
+  return {
+    ...view,
+    id: 'polar-any',
+    title: 'Polar form of any quaternion p',
+    symbolic: asP(view.symbolic),
+    substituted: asP(view.substituted),
     notes: [
-      'u must be a pure unit quaternion (u² = −1); the lesson normalises the axis you set.',
-      'The rotation angle is 2θ, twice the θ in r = cos θ + u sin θ.',
+      'Any non-zero p has a polar form: |p| is its length, and p/|p| is a unit quaternion cos θ + u sin θ. For a real p, u can be any unit vector; the module picks i.',
     ],
   };
+}
+
+/** |r|² = 1 + s sin 2θ: 1 for a pure u. */
+export function rNorm2(s: ProofState): number {
+  const r = rotor(s);
+  return r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z;
+}
+
+/**
+ * Thm 2.2.2 on the vector the figure shows (the selected case's q): r q r* against the app's two
+ * other ways to rotate (`rotateVector`, and r's matrix times q) and against the rotation by 2θ
+ * about u written out (Rodrigues), which knows nothing of quaternions.
+ */
+export function theoremView(s: ProofState): EquationView {
+  const r = rotor(s);
+  const v = caseVector(s).vector;
+  const rqr = applyR(r, v);
+  const byRotate = rotateVector(r, v);
+  const byMatrix = applyMatrix(toMatrix(r), v);
+  const byRodrigues = rodrigues(s.u, v, 2 * rad(s.theta));
+  const residual = Math.max(
+    vecDistance(rqr, byRotate),
+    vecDistance(rqr, byMatrix),
+    vecDistance(rqr, byRodrigues),
+  );
+  const notes = [
+    'u must be a pure unit quaternion (u² = −1); the lesson normalises the axis you set.',
+    'The rotation angle is 2θ, twice the θ in r = cos θ + u sin θ.',
+  ];
+  if (s.neg)
+    notes.push(
+      'With −r the two minus signs cancel: (−r) q (−r)* = r q r*, the same image. Every rotation has two quaternions, r and −r.',
+    );
+  if (s.nonPure)
+    notes.push(
+      `u is not pure, so r is not a unit quaternion (|r|² = ${formatPlain(rNorm2(s), 4)}): r q r* is stretched by |r|² and turned by another angle than 2θ, so it no longer matches the rotation.`,
+    );
+  return {
+    id: 'thm222',
+    label: 'Thm 2.2.2',
+    title: 'Rotation by conjugation',
+    symbolic: T`R\mathbf{q} = \mathbf{r}\mathbf{q}\mathbf{r}^* = M(\mathbf{r})\,\mathbf{q} = \cos(2\theta)\,\mathbf{q} + \sin(2\theta)\,(\mathbf{u}\times\mathbf{q}) + \bigl(1 - \cos(2\theta)\bigr)(\mathbf{u}\cdot\mathbf{q})\,\mathbf{u}`,
+    substituted: T`\begin{aligned} \mathbf{r} &= ${quatTex(r)}, \quad \theta = ${num(s.theta)}^\circ \\ \mathbf{q} &= ${pureTex(v)} \\ \mathbf{r}\mathbf{q}\mathbf{r}^* &= ${pureTex(rqr)} \\ \texttt{rotateVector}(\mathbf{r}, \mathbf{q}) &= ${pureTex(byRotate)} \\ M(\mathbf{r})\,\mathbf{q} &= ${pureTex(byMatrix)} \\ \text{turned by } 2\theta \text{ about } \mathbf{u} &= ${pureTex(byRodrigues)} \end{aligned}`,
+    check: checkResidual(residual, Math.max(1, vecScale(v, rqr))),
+    notes,
+  };
+}
+
+/** With the non-pure switch: |Rq| − |q| (0 for a rotation), as text for the reading column. */
+export function lengthResidual(s: ProofState): number {
+  const v = caseVector(s).vector;
+  return length(applyR(rotor(s), v)) - length(v);
+}
+
+/** With the non-pure switch: the turn measured from the vectors minus 2θ, in degrees. */
+export function angleResidual(s: ProofState): number | null {
+  const turn = measuredTurn(s);
+  if (turn === null) return null;
+  let d = (turn * 180) / Math.PI - 2 * s.theta;
+  d = ((((d + 180) % 360) + 360) % 360) - 180;
+  return d;
 }
 
 /** Case 1: q = u, and R u = cos²θ u − sin²θ u³ = u. */
@@ -82,10 +171,12 @@ export function case2View(s: ProofState): EquationView {
   const uxq = cross(u, q);
   const closed = add3(scale3(q, Math.cos(2 * t)), scale3(uxq, Math.sin(2 * t)));
   const scale = Math.max(1, vecScale(q, rq, closed));
-  // The proof's steps, each checked: uq = u × q (no scalar part), uqu = q, and Rq = closed form.
+  // The proof's steps, each checked: uq = u × q, qu = −u × q (no scalar parts), uqu = q, and Rq = closed form.
   const residual = Math.max(
     Math.abs(uq.w),
     vecDistance(vectorPart(uq), uxq),
+    Math.abs(qu.w),
+    vecDistance(vectorPart(qu), scale3(uxq, -1)),
     Math.abs(uqu.w),
     vecDistance(vectorPart(uqu), q),
     vecDistance(rq, closed),
@@ -169,6 +260,7 @@ export function measuredTurn(s: ProofState): number | null {
 /** Every panel, in the paper's order. */
 export const panels = (s: ProofState): EquationView[] => [
   polarView(s),
+  polarAnyView(s),
   theoremView(s),
   case1View(s),
   case2View(s),

@@ -1,37 +1,61 @@
 /**
  * Lesson `#/rotation-proof` (§2.2): Thm 2.2.1 (the polar form) and Thm 2.2.2, that R q = r q r*
- * turns q about u by 2θ when r = cos θ + u sin θ, followed through the paper's proof case by case.
- * The reading column is lesson.md; the case selector decides what the figure shows; every panel
- * proves its step live. One {@link ProofState} drives the scene, the controls, the readout and the
- * panels.
+ * turns q about u by 2θ when r = cos θ + u sin θ, followed through the paper's proof case by case
+ * and line by line. The reading column is lesson.md; the case tabs and the step buttons decide what
+ * the figure shows; every panel proves its line live. One {@link ProofState} drives the scene, the
+ * controls, the readout, the double-cover plot and the panels.
  */
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { mountLessonText } from '../../ui/lesson-text';
+import { createQuatField } from '../../ui/quat-field';
 import type { LessonContext, MountedLesson } from '../types';
 import { createProofControls, type KeepSlider } from './controls';
+import { createCoverPlot } from './cover';
 import { theoremView } from './equations';
 import { parts } from './parts';
 import { createReadout } from './readout';
 import { createProofScene } from './scene';
-import { schema, type ProofState } from './state';
+import { fromLink, fromParams, schema, toParams, type ProofState } from './state';
+import { stepView } from './steps';
 import './rotation-proof.css';
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
-  const { stage, slots, url, embed } = context;
-  let state: ProofState = url.read(schema);
+  const { stage, slots, url, embed, reducedMotion } = context;
+  const read = fromLink(fromParams(url.read(schema)));
+  let state: ProofState = read.state;
 
   stage.setView([4.1, 2.5, 3.0], [0, -0.2, 0.3]);
   const scene = createProofScene(stage);
 
   // The reading column (lesson.md): its panels follow the same state as the figure.
   const text = mountLessonText(slots.text, parts, state, { url });
+  const polarField = createQuatField({
+    label: 'p, any quaternion',
+    value: state.p,
+    digits: 6,
+    maxPart: 1e6,
+    validate: (p) =>
+      p.w === 0 && p.x === 0 && p.y === 0 && p.z === 0
+        ? 'p = 0 has no polar form: its length is 0, so θ and u are not defined. Type a quaternion that is not zero.'
+        : null,
+    onChange: (p) => set({ ...state, p }),
+  });
+  text.controls('polar').append(polarField.element);
+  const cover = createCoverPlot(text.figure('cover'));
 
   const controls = createProofControls(state, {
     get: () => state,
     set,
     animate: (frame) => stage.animate(frame),
+    reducedMotion,
+    linkNote: read.note,
   });
   slots.controls.append(controls.element);
+  // Beside its text in the reading column; embedded, with no reading column, under the figure.
+  (embed ? slots.controls : text.controls('walk')).prepend(controls.walk);
+  const step = mountEquationPanels(controls.stepHost, (s: ProofState) => [stepView(s)], state, {
+    url,
+  });
 
   const readout = createReadout();
   slots.keyPanels.append(readout.element);
@@ -43,26 +67,32 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   function render(keep?: KeepSlider): void {
     scene.update(state);
     text.update(state);
+    step.update(state);
     key?.update(state);
     controls.show(state, keep);
     readout.update(state);
+    cover.update(state);
   }
 
   function set(next: ProofState, keep?: KeepSlider): void {
     state = next;
-    url.write(schema, state);
+    url.write(schema, toParams(state));
     render(keep);
   }
 
+  if (read.note) url.write(schema, toParams(state));
   render();
 
   return {
     dispose() {
       controls.stop();
       text.dispose();
+      step.dispose();
       key?.dispose();
+      polarField.dispose();
       scene.dispose();
       controls.element.remove();
+      controls.walk.remove();
       readout.element.remove();
     },
   };

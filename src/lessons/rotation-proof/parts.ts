@@ -1,22 +1,41 @@
 /**
- * What `lesson.md` may name (see src/equations/lesson-text.ts): §2.2's five panels, Thm 2.2.1,
- * Thm 2.2.2 and one per case of its proof.
+ * What `lesson.md` may name (see src/equations/lesson-text.ts): §2.2's panels (Thm 2.2.1 on r and
+ * on any typed p, Thm 2.2.2, and one per case of its proof), the live values of the non-pure
+ * switch, the box for the typed quaternion and the double-cover plot.
  */
-import type { LessonParts } from '../../equations';
+import { formatPlain, type LessonParts } from '../../equations';
 import { defaultsOf } from '../../ui/url-state';
-import { case1View, case2View, case3View, polarView, theoremView } from './equations';
-import { schema, type ProofState } from './state';
+import {
+  angleResidual,
+  case1View,
+  case2View,
+  case3View,
+  lengthResidual,
+  polarAnyView,
+  polarView,
+  rNorm2,
+  theoremView,
+} from './equations';
+import { fromParams, schema, type ProofState } from './state';
 
 export const parts: LessonParts<ProofState> = {
-  defaults: defaultsOf(schema),
+  defaults: fromParams(defaultsOf(schema)),
   panels: {
     polar: (s) => [polarView(s)],
+    polarAny: (s) => [polarAnyView(s)],
     theorem: (s) => [theoremView(s)],
     case1: (s) => [case1View(s)],
     case2: (s) => [case2View(s)],
     case3: (s) => [case3View(s)],
   },
-  live: {},
-  controls: [],
-  figures: [],
+  live: {
+    rNorm2: (s) => formatPlain(rNorm2(s), 4),
+    lengthResidual: (s) => formatPlain(lengthResidual(s), 3),
+    angleResidual: (s) => {
+      const d = angleResidual(s);
+      return d === null ? 'not measurable (q lies along u)' : `${formatPlain(d, 3)}°`;
+    },
+  },
+  controls: ['polar', 'walk'],
+  figures: ['cover'],
 };

@@ -1,8 +1,9 @@
 /**
  * The rotation-proof scene: the axis u (reddish purple), the vector q (orange) and its image R q =
- * r q r* (bluish green). For a general q (case 3) the figure splits q into q∥ along u and q⊥ across
- * it (faint orange), draws the circle that q⊥'s tip travels on, and an arc labelled 2θ from q⊥ to
- * R q⊥: the angle the rotation turns by, twice the θ in r.
+ * r q r* (bluish green), the circle that q⊥'s tip travels on, and an arc labelled 2θ from q⊥ to
+ * R q⊥: the angle the rotation turns by, twice the θ in r. The terms of the proof's line on show
+ * are blue arrows drawn head to tail, so that the figure shows their sum; r itself is drawn as its
+ * two parts, the arrow u sin θ beside the axis and the scalar cos θ as a bar in the corner.
  */
 import * as THREE from 'three';
 import { length } from '../../math';
@@ -15,17 +16,24 @@ import {
   caseVector,
   decompose,
   measuredTurnDegrees,
+  rad,
   rotor,
   turnOf,
   type ProofState,
 } from './state';
+import { currentStep, stepArrows } from './steps';
 
 export const COLORS = {
   axis: '#CC79A7',
   q: '#E69F00',
   image: '#009E73',
   arc: '#555b66',
+  /** The terms of a line, alternating so that two in a row can be told apart. */
+  terms: ['#0072B2', '#56B4E9'],
 } as const;
+
+/** The most terms a line of the proof has. */
+const MAX_TERMS = 4;
 
 /** World length of the longest vector drawn (q, or u when q is short). */
 const FIT = 1.35;
@@ -98,6 +106,32 @@ export function createProofScene(stage: Stage): ProofScene {
   });
   group.add(uLabel, qLabel, imageLabel, angleLabel, parLabel, perpLabel);
 
+  // The line's terms, head to tail: a little thicker than q, so that one along q shows on top.
+  const terms = Array.from({ length: MAX_TERMS }, (_, i) => {
+    const arrow = createArrow({ color: COLORS.terms[i % 2]!, radius: 0.04 });
+    const label = createLabel('', [0, 0, 0], {
+      color: COLORS.terms[0],
+      className: 'rp-label rp-term',
+    });
+    group.add(arrow.object, label);
+    return { arrow, label };
+  });
+  // r's vector part u sin θ, beside the axis; its scalar part cos θ is a bar over the figure.
+  const rVector = createArrow({ color: COLORS.axis, radius: 0.02, opacity: 0.8 });
+  const rVectorLabel = createLabel('u sin θ', [0, 0, 0], {
+    color: COLORS.axis,
+    className: 'rp-label rp-small',
+  });
+  group.add(rVector.object, rVectorLabel);
+  const rBox = document.createElement('div');
+  rBox.className = 'rp-rbox';
+  rBox.innerHTML =
+    '<span class="rp-rbox-name"></span><span class="rp-rbar"><span class="rp-rbar-fill"></span></span><span class="rp-rbox-value"></span>';
+  stage.element.append(rBox);
+  const rName = rBox.querySelector<HTMLElement>('.rp-rbox-name')!;
+  const rFill = rBox.querySelector<HTMLElement>('.rp-rbar-fill')!;
+  const rValue = rBox.querySelector<HTMLElement>('.rp-rbox-value')!;
+
   const basis = new THREE.Matrix4();
   const up = new THREE.Vector3(0, 1, 0);
   let circleKey = '';
@@ -135,7 +169,8 @@ export function createProofScene(stage: Stage): ProofScene {
       place(imageLabel, iv, 0.2);
 
       const along = state.case === '1';
-      const showSplit = state.case === '3' && perp.length() > 1e-6 && pv.length() > 1e-6;
+      // The proof's lines draw q∥ and q⊥ themselves, as terms.
+      const showSplit = false;
       qPar.object.visible = showSplit;
       qPerp.object.visible = showSplit;
       imagePerp.object.visible = showSplit;
@@ -201,15 +236,91 @@ export function createProofScene(stage: Stage): ProofScene {
         }
       }
 
+      // r = cos θ + u sin θ: its vector part beside the axis, its scalar part as a bar.
+      const t = rad(state.theta);
+      const sign = state.neg ? -1 : 1;
+      const side = v3(decompose({ x: 0, y: 0, z: 1 }, state.u).perpendicular);
+      const beside = (
+        side.length() > 0.1 ? side.normalize() : new THREE.Vector3(1, 0, 0)
+      ).multiplyScalar(-0.12);
+      const rPart = u.clone().multiplyScalar(1.75 * sign * Math.sin(t));
+      rVector.set(rPart, beside);
+      rVectorLabel.element.textContent = state.neg ? '−u sin θ' : 'u sin θ';
+      rVectorLabel.visible = rPart.length() > 0.2;
+      rVectorLabel.position
+        .copy(beside.clone().multiplyScalar(2.2))
+        .add(rPart.clone().multiplyScalar(0.55));
+      const w = rotor(state).w;
+      rName.textContent = state.neg ? 'scalar part of −r' : 'scalar part of r, cos θ';
+      rValue.textContent = w.toFixed(3).replace('-', '−');
+      rFill.style.left = `${50 + Math.min(0, w) * 50}%`;
+      rFill.style.width = `${Math.abs(Math.max(-1, Math.min(1, w))) * 50}%`;
+
+      // The terms of the line on show. Along u (case 1) they would hide in the axis: beside it.
+      const arrows = stepArrows(state);
+      const aside =
+        along && perp.length() < 1e-6
+          ? v3(decompose({ x: 0, y: 0, z: 1 }, state.u).perpendicular).length() > 0.1
+            ? v3(decompose({ x: 0, y: 0, z: 1 }, state.u).perpendicular)
+                .normalize()
+                .multiplyScalar(0.16)
+            : new THREE.Vector3(0.16, 0, 0)
+          : new THREE.Vector3();
+      const view = stage.camera.getWorldDirection(new THREE.Vector3());
+      const centre = new THREE.Vector3();
+      for (const a of arrows) centre.add(v3(a.to, k));
+      centre.multiplyScalar(1 / (arrows.length + 1)).add(aside);
+      const taken = [qLabel, imageLabel, angleLabel, uLabel, rVectorLabel]
+        .filter((l) => l.visible)
+        .map((l) => l.position.clone());
+      terms.forEach(({ arrow, label }, i) => {
+        const a = arrows[i];
+        const on = a !== undefined;
+        arrow.object.visible = on;
+        label.visible = on;
+        if (!a) return;
+        const from = v3(a.from, k).add(aside);
+        const d = v3(a.to, k).sub(v3(a.from, k));
+        arrow.set(d, from);
+        label.element.textContent = a.label;
+        label.element.style.color = COLORS.terms[i % 2]!;
+        // Beside the arrow, pushed across it on screen, first to the side away from the middle
+        // of the whole chain (outside the shape the terms draw), and never over another label.
+        const off = new THREE.Vector3().crossVectors(d, view);
+        if (off.length() < 1e-6) off.crossVectors(d, u);
+        if (off.length() < 1e-6) off.set(1, 0, 0);
+        off.normalize().multiplyScalar(0.22);
+        const mid = from.clone().add(d.clone().multiplyScalar(0.5));
+        if (mid.clone().add(off).distanceTo(centre) < mid.clone().sub(off).distanceTo(centre))
+          off.negate();
+        const clear = (at: THREE.Vector3): boolean => taken.every((p) => p.distanceTo(at) > 0.3);
+        let at: THREE.Vector3 | null = null;
+        for (const f of [0.5, 0.3, 0.7])
+          for (const side of [1, -1]) {
+            const spot = from.clone().add(d.clone().multiplyScalar(f)).addScaledVector(off, side);
+            if (!at && clear(spot)) at = spot;
+          }
+        // Crowded all round: the panel names every term, so this one goes without.
+        label.visible = d.length() > 0.05 && at !== null;
+        if (at && label.visible) {
+          label.position.copy(at);
+          taken.push(at);
+        }
+      });
+
+      const line = currentStep(state);
       stage.describe(
-        along
-          ? 'Case 1: the axis u (purple) and q = u along it; R leaves u where it is.'
-          : `The axis u (purple), the vector q (orange) and its image Rq (green), turned by 2θ = ${Math.round(turnOf(state.theta))}° about u.`,
+        `Line ${line.index} of case ${line.case}: ${line.title}. The blue arrows are its terms, ${line.terms.map((x) => x.label).join(', ')}, head to tail. ` +
+          (along
+            ? 'Case 1: the axis u (purple) and q = u along it; R leaves u where it is.'
+            : `The axis u (purple), the vector q (orange) and its image Rq (green), turned by 2θ = ${Math.round(turnOf(state.theta))}° about u.`),
       );
       stage.requestRender();
     },
     dispose() {
-      for (const a of [axis, q, image, qPar, qPerp, imagePerp]) a.dispose();
+      for (const a of [axis, q, image, qPar, qPerp, imagePerp, rVector]) a.dispose();
+      for (const { arrow } of terms) arrow.dispose();
+      rBox.remove();
       axisBackGeometry.dispose();
       axisBackMaterial.dispose();
       circle.geometry.dispose();

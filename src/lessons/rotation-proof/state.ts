@@ -20,19 +20,37 @@ import {
   vectorPart,
 } from '../../math';
 import type { Quat, Vec3 } from '../../math';
-import { enumParam, vec3Param, type ParamSpec } from '../../ui/url-state';
+import {
+  boolParam,
+  enumParam,
+  intParam,
+  numberParam,
+  quatParam,
+  vec3Param,
+  type ParamSpec,
+} from '../../ui/url-state';
 
 export const CASES = ['1', '2', '3'] as const;
 export type ProofCase = (typeof CASES)[number];
 
 export interface ProofState {
-  /** θ in degrees, in [0, 360): r = cos θ + u sin θ turns vectors by 2θ. */
+  /** θ in degrees, in [0, 180]: r = cos θ + u sin θ turns vectors by 2θ. */
   readonly theta: number;
   /** The rotation axis, a unit vector (the URL may carry any non-zero vector; it is normalised). */
   readonly u: Vec3;
   /** The vector that R turns in case 3 (cases 1 and 2 derive theirs from it and u). */
   readonly q: Vec3;
   readonly case: ProofCase;
+  /** The line of the case's proof on show, from 1 (see ./steps). */
+  readonly step: number;
+  /** r replaced by −r: the double cover. The image R q is the same. */
+  readonly neg: boolean;
+  /** u given the scalar part {@link ProofState.s}, so that it is no longer pure (|u| stays 1). */
+  readonly nonPure: boolean;
+  /** The scalar part of u while {@link ProofState.nonPure} is on, in [−0.9, 0.9]. */
+  readonly s: number;
+  /** Any quaternion, typed, for Thm 2.2.1's polar form. Never zero. */
+  readonly p: Quat;
 }
 
 /** θ modulo 360° in [0, 360): r(θ + 360°) = r(θ) exactly, so nothing is lost. */
@@ -60,7 +78,10 @@ export function measuredTurnDegrees(turnRad: number, thetaDeg: number): number {
   return Math.min(deg, 360 - deg) < 1e-6 ? (turnOf(thetaDeg) > 180 ? 360 : 0) : deg;
 }
 
-/** θ in degrees: any number from −360 to 360 in the URL, shown and kept in [0, 360). */
+/**
+ * θ in degrees: any number from −360 to 360 in the URL, read modulo 360° into [0, 360). A θ above
+ * 180° is then read as −r at θ − 180° (see {@link fromLink}): the same quaternion.
+ */
 const thetaParam: ParamSpec<number> = {
   default: 30,
   expects: 'an angle in degrees from −360 to 360',
@@ -96,27 +117,118 @@ const axisParam: ParamSpec<Vec3> = (() => {
 export const Q_MIN = -3;
 export const Q_MAX = 3;
 
+export const S_MAX = 0.9;
+
 export const schema = {
   theta: thetaParam,
   u: axisParam,
   q: vec3Param({ default: vec3(0.3, -1.1, 0.6), min: Q_MIN, max: Q_MAX, digits: 3 }),
   case: enumParam(CASES, '3'),
+  step: intParam({ default: 1, min: 1, max: 9 }),
+  neg: boolParam(false),
+  nonpure: boolParam(false),
+  s: numberParam({ default: 0.3, min: -S_MAX, max: S_MAX, digits: 3 }),
+  p: quatParam({ default: quat(1, 1, 1, 1), digits: 6, nonZero: true }),
 };
 
-export const DEFAULT_STATE: ProofState = {
+/** The URL's values as the lesson's state (the URL names the non-pure switch `nonpure`). */
+export function fromParams(v: {
+  theta: number;
+  u: Vec3;
+  q: Vec3;
+  case: ProofCase;
+  step: number;
+  neg: boolean;
+  nonpure: boolean;
+  s: number;
+  p: Quat;
+}): ProofState {
+  return {
+    theta: v.theta,
+    u: v.u,
+    q: v.q,
+    case: v.case,
+    step: v.step,
+    neg: v.neg,
+    nonPure: v.nonpure,
+    s: v.s,
+    p: v.p,
+  };
+}
+
+export function toParams(s: ProofState) {
+  return {
+    theta: s.theta,
+    u: s.u,
+    q: s.q,
+    case: s.case,
+    step: s.step,
+    neg: s.neg,
+    nonpure: s.nonPure,
+    s: s.s,
+    p: s.p,
+  };
+}
+
+export const DEFAULT_STATE: ProofState = fromParams({
   theta: schema.theta.default,
   u: schema.u.default,
   q: schema.q.default,
   case: '3',
-};
+  step: 1,
+  neg: false,
+  nonpure: false,
+  s: schema.s.default,
+  p: schema.p.default,
+});
+
+/**
+ * A state read from a link, made one the controls can show: θ above 180° becomes −r at θ − 180°
+ * (cos(θ − 180°) = −cos θ, so it is the same quaternion r), and the step is kept within its
+ * case. Returns what was changed, for a note at the θ slider.
+ */
+export function fromLink(s: ProofState): { state: ProofState; note: string | null } {
+  let state = s;
+  let note: string | null = null;
+  if (state.theta > 180) {
+    const theta = state.theta - 180;
+    note = `The link's θ = ${round2(state.theta)}° is above 180°: it is read as −r with θ = ${round2(theta)}°, the same quaternion (cos(θ − 180°) = −cos θ), and the same rotation.`;
+    state = { ...state, theta, neg: !state.neg };
+  }
+  const steps = STEP_COUNTS[state.case];
+  if (state.step > steps) {
+    const past = `The link's step=${state.step} is past the last line of case ${state.case}'s proof: showing line ${steps} of ${steps}.`;
+    note = note ? `${note} ${past}` : past;
+    state = { ...state, step: steps };
+  }
+  return { state, note };
+}
+
+const round2 = (v: number): number => Math.round(v * 100) / 100;
+
+/** How many lines each case's proof has (./steps builds them). */
+export const STEP_COUNTS: Record<ProofCase, number> = { '1': 3, '2': 6, '3': 4 };
 
 export const rad = (deg: number): number => (deg * Math.PI) / 180;
 
-/** r = cos θ + u sin θ, built as the paper writes it (u must be unit for r to be unit). */
+/**
+ * The u of r = cos θ + u sin θ as a quaternion: pure, or, with the non-pure switch, s + √(1 − s²) û,
+ * still of length 1 but with u² ≠ −1.
+ */
+export function uQuat(s: ProofState): Quat {
+  if (!s.nonPure || s.s === 0) return pure(s.u);
+  const k = Math.sqrt(1 - s.s * s.s);
+  return quat(s.s, s.u.x * k, s.u.y * k, s.u.z * k);
+}
+
+/** r = cos θ + u sin θ, built as the paper writes it, or −r with the double-cover switch. */
 export function rotor(s: ProofState): Quat {
   const t = rad(s.theta);
+  const c = Math.cos(t);
   const sin = Math.sin(t);
-  return quat(Math.cos(t), s.u.x * sin, s.u.y * sin, s.u.z * sin);
+  const u = uQuat(s);
+  const sign = s.neg ? -1 : 1;
+  return quat(sign * (c + u.w * sin), sign * u.x * sin, sign * u.y * sin, sign * u.z * sin);
 }
 
 /** R q = r q r*, the math module's products, as a vector. */

@@ -35,7 +35,7 @@ describe('rotation-proof state', () => {
       new URLSearchParams('theta=45&u=0,0,1&q=1,0,0&case=2'),
     );
     expect(invalid).toEqual([]);
-    expect(values).toEqual({
+    expect(values).toMatchObject({
       theta: 45,
       u: { x: 0, y: 0, z: 1 },
       q: { x: 1, y: 0, z: 0 },
@@ -168,9 +168,26 @@ describe('rotation-proof panels', () => {
       expect(case1View(state({ theta })).check.status).toBe('holds');
   });
 
-  it('says why the polar form reads θ > 180° as 360° − θ about −u (E12)', () => {
-    expect(polarView(state({ theta: 200 })).notes?.join(' ')).toMatch(/160° about −u/);
+  it('writes −r in polar form as 180° − θ about −u, the same rotation (E12)', () => {
+    const notes = polarView(state({ theta: 20, neg: true })).notes?.join(' ') ?? '';
+    expect(notes).toMatch(/θ′ = 160° about −u/);
+    expect(notes).toMatch(/same rotation/);
     expect(polarView(state({ theta: 30 })).notes?.join(' ')).not.toMatch(/about −u/);
+  });
+
+  it('names the figure’s quaternion r in the polar-form panel, as the text does', () => {
+    const view = polarView(DEFAULT_STATE);
+    expect(view.symbolic).toContain('\\mathbf{r} = |\\mathbf{r}|');
+    expect(view.symbolic).not.toContain('\\mathbf{q}');
+  });
+
+  it('checks r q r* against rotateVector, r’s matrix and the rotation by 2θ written out', () => {
+    const view = theoremView(state({ case: '3', theta: 40 }));
+    expect(view.substituted).toContain('rotateVector');
+    expect(view.substituted).toContain('M(\\mathbf{r})');
+    expect(view.check.status).toBe('holds');
+    // r's matrix is always a rotation; with a non-pure u, r q r* stretches q and the check fails.
+    expect(theoremView(state({ nonPure: true, s: 0.4, theta: 40 })).check.status).toBe('fails');
   });
 
   it('states that the rotation angle is 2θ and u must be a pure unit quaternion', () => {
