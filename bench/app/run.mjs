@@ -100,52 +100,37 @@ function listSliders() {
 }
 
 /**
- * Runs in the page: `count` inputs on slider `index`, one every `gap` ms, as a drag or a key
- * sends them (an `input` event on the range), or, with `field`, as a typed value committed in its
- * number field (a `change` event). The values sweep the range in steps of 7 so each one differs.
+ * Runs in the page: `count` inputs, one every `gap` ms. A slider job (`index`) sends each as a
+ * drag or a key does (an `input` event on the range), or, with `field`, as a value typed in its
+ * number field (a `change` event); the values sweep the range in steps of 7 so each one differs.
+ * A button job (`pair`) clicks, alternating between the buttons with those two texts (such as
+ * Next step and Previous step, so that each click changes something).
  */
-function driveInputs([index, field, count, gap]) {
-  const slider = document.querySelectorAll('article input[type="range"]')[index];
-  if (!slider) return Promise.resolve(false);
-  slider.scrollIntoView({ block: 'center' });
-  const number = slider.closest('.control-slider')?.querySelector('.control-number');
-  const min = Number(slider.min || 0);
-  const max = Number(slider.max || 100);
-  const step = slider.step && slider.step !== 'any' ? Number(slider.step) : (max - min) / 100;
-  const steps = Math.max(2, Math.round((max - min) / step));
-  return new Promise((resolve) => {
-    let i = 0;
-    const next = () => {
-      if (i >= count) {
-        setTimeout(() => resolve(true), gap);
-        return;
-      }
+function drive([job, count, gap]) {
+  let act;
+  if (job.pair) {
+    const find = (text) =>
+      [...document.querySelectorAll('article button')].find((el) => el.textContent.trim() === text);
+    const buttons = job.pair.map(find);
+    if (!buttons[0] || !buttons[1]) return Promise.resolve(false);
+    buttons[0].scrollIntoView({ block: 'center' });
+    act = (i) => buttons[i % 2].click();
+  } else {
+    const slider = document.querySelectorAll('article input[type="range"]')[job.index];
+    if (!slider) return Promise.resolve(false);
+    slider.scrollIntoView({ block: 'center' });
+    const number = slider.closest('.control-slider')?.querySelector('.control-number');
+    const min = Number(slider.min || 0);
+    const max = Number(slider.max || 100);
+    const step = slider.step && slider.step !== 'any' ? Number(slider.step) : (max - min) / 100;
+    const steps = Math.max(2, Math.round((max - min) / step));
+    act = (i) => {
       const value = String(min + ((i * 7 + 1) % steps) * step);
-      if (field && number) {
-        number.value = value;
-        number.dispatchEvent(new Event('change', { bubbles: true }));
-      } else {
-        slider.value = value;
-        slider.dispatchEvent(new Event('input', { bubbles: true }));
-      }
-      i += 1;
-      setTimeout(next, gap);
+      const target = job.field && number ? number : slider;
+      target.value = value;
+      target.dispatchEvent(new Event(target === number ? 'change' : 'input', { bubbles: true }));
     };
-    setTimeout(next, gap * 2);
-  });
-}
-
-/**
- * Runs in the page: `count` clicks, one every `gap` ms, alternating between the buttons whose
- * text is `a` and `b` (such as Next step and Previous step, so that each click changes something).
- */
-function driveClicks([a, b, count, gap]) {
-  const find = (text) =>
-    [...document.querySelectorAll('article button')].find((el) => el.textContent.trim() === text);
-  const first = find(a);
-  const second = find(b);
-  if (!first || !second) return Promise.resolve(false);
-  first.scrollIntoView({ block: 'center' });
+  }
   return new Promise((resolve) => {
     let i = 0;
     const next = () => {
@@ -153,7 +138,7 @@ function driveClicks([a, b, count, gap]) {
         setTimeout(() => resolve(true), gap);
         return;
       }
-      (i % 2 === 0 ? first : second).click();
+      act(i);
       i += 1;
       setTimeout(next, gap);
     };
@@ -288,9 +273,7 @@ for (const id of ids.filter((x) => !only || only.includes(x))) {
     const p50s = [];
     for (let r = 0; r < repeat; r += 1) {
       await browser.startTracing(page, { categories: INPUT_CATEGORIES });
-      const drove = job.pair
-        ? await page.evaluate(driveClicks, [...job.pair, runs, gap])
-        : await page.evaluate(driveInputs, [job.index, job.field, runs, gap]);
+      const drove = await page.evaluate(drive, [job, runs, gap]);
       const type = job.pair ? 'click' : job.field ? 'change' : 'input';
       const trace = parseTrace(await browser.stopTracing(), type);
       if (!drove || trace.inputs.length !== runs) {

@@ -245,6 +245,24 @@ test.describe('rotation-proof lesson', () => {
     await expect(page.locator('body')).not.toContainText('NaN');
   });
 
+  test('Play steps θ by 15° under reduced motion instead of sweeping it, and goes on past 180° with −r', async ({
+    browser,
+  }) => {
+    const context = await browser.newContext({ reducedMotion: 'reduce' });
+    const page = await context.newPage();
+    await openLesson(page, 'rotation-proof', { query: 'theta=150' });
+    const theta = page.locator('input[name="theta"]');
+    await page.getByRole('button', { name: 'Play' }).click();
+    await expect(theta).toHaveValue('165', { timeout: 5000 });
+    await expect(theta).toHaveValue('0', { timeout: 5000 });
+    await expect(page.getByRole('button', { name: 'Use −r' })).toHaveAttribute(
+      'aria-pressed',
+      'true',
+    );
+    await page.getByRole('button', { name: 'Pause' }).click();
+    await context.close();
+  });
+
   test('the polar form takes any typed quaternion, and refuses zero and bad text at the field', async ({
     page,
   }) => {

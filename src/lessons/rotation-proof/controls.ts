@@ -153,6 +153,18 @@ export function createProofControls(
   const stepHost = document.createElement('div');
   stepHost.className = 'rp-step-panel';
   casePanel.append(note, stepRow, stepHost);
+  // The box keeps the height of the tallest line of the case seen so far: stepping back and forth
+  // then moves neither the buttons' neighbours nor the text under the walk.
+  let tallest = 0;
+  let tallestCase: ProofCase = initial.case;
+  const sizes = new ResizeObserver(([entry]) => {
+    const height = entry?.borderBoxSize[0]?.blockSize ?? 0;
+    if (height > tallest + 0.5) {
+      tallest = height;
+      stepHost.style.minHeight = `${Math.ceil(height)}px`;
+    }
+  });
+  sizes.observe(stepHost);
 
   // ---------------------------------------------------------------- θ, and Play
   const thetaSlider = createSlider({
@@ -324,6 +336,11 @@ export function createProofControls(
       b.tabIndex = on ? 0 : -1;
     });
     casePanel.setAttribute('aria-labelledby', `${panelId}-tab-${state.case}`);
+    if (state.case !== tallestCase) {
+      tallestCase = state.case;
+      tallest = 0;
+      stepHost.style.minHeight = '';
+    }
     const steps = STEP_COUNTS[state.case];
     stepCount.textContent = `Line ${state.step} of ${steps}`;
     // aria-disabled, not disabled: a disabled button drops the keyboard focus on the last step.
@@ -345,5 +362,14 @@ export function createProofControls(
     qHint.hidden = qHint.textContent === '';
   };
 
-  return { element, walk, stepHost, show, stop };
+  return {
+    element,
+    walk,
+    stepHost,
+    show,
+    stop: () => {
+      stop();
+      sizes.disconnect();
+    },
+  };
 }

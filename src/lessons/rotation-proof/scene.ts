@@ -243,7 +243,9 @@ export function createProofScene(stage: Stage): ProofScene {
       const beside = (
         side.length() > 0.1 ? side.normalize() : new THREE.Vector3(1, 0, 0)
       ).multiplyScalar(-0.12);
-      const rPart = u.clone().multiplyScalar(1.75 * sign * Math.sin(t));
+      // A non-pure u = s + √(1 − s²) û keeps only √(1 − s²) of its length in its vector part.
+      const vectorShare = state.nonPure ? Math.sqrt(1 - state.s * state.s) : 1;
+      const rPart = u.clone().multiplyScalar(1.75 * sign * vectorShare * Math.sin(t));
       rVector.set(rPart, beside);
       rVectorLabel.element.textContent = state.neg ? '−u sin θ' : 'u sin θ';
       rVectorLabel.visible = rPart.length() > 0.2;
@@ -251,7 +253,9 @@ export function createProofScene(stage: Stage): ProofScene {
         .copy(beside.clone().multiplyScalar(2.2))
         .add(rPart.clone().multiplyScalar(0.55));
       const w = rotor(state).w;
-      rName.textContent = state.neg ? 'scalar part of −r' : 'scalar part of r, cos θ';
+      rName.textContent = `scalar part of ${state.neg ? '−r' : 'r'}, ${state.neg ? '−' : ''}${
+        state.nonPure ? '(cos θ + s sin θ)' : 'cos θ'
+      }`;
       rValue.textContent = w.toFixed(3).replace('-', '−');
       rFill.style.left = `${50 + Math.min(0, w) * 50}%`;
       rFill.style.width = `${Math.abs(Math.max(-1, Math.min(1, w))) * 50}%`;
