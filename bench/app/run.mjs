@@ -107,18 +107,26 @@ function listSliders() {
  * Next step and Previous step, so that each click changes something).
  */
 function drive([job, count, gap]) {
+  // The page's scroll decides which of the reading column's panels are on screen, and so how much
+  // an input redraws: keep it the same whatever the layout. A control in the reading column is
+  // brought to the middle of the window; one beside the figure only within its own column, with
+  // the window at the top, as the lesson opens.
+  const show = (el) => {
+    el.scrollIntoView({ block: 'center' });
+    if (!el.closest('.lesson-text')) window.scrollTo(0, 0);
+  };
   let act;
   if (job.pair) {
     const find = (text) =>
       [...document.querySelectorAll('article button')].find((el) => el.textContent.trim() === text);
     const buttons = job.pair.map(find);
     if (!buttons[0] || !buttons[1]) return Promise.resolve(false);
-    buttons[0].scrollIntoView({ block: 'center' });
+    show(buttons[0]);
     act = (i) => buttons[i % 2].click();
   } else {
     const slider = document.querySelectorAll('article input[type="range"]')[job.index];
     if (!slider) return Promise.resolve(false);
-    slider.scrollIntoView({ block: 'center' });
+    show(slider);
     const number = slider.closest('.control-slider')?.querySelector('.control-number');
     const min = Number(slider.min || 0);
     const max = Number(slider.max || 100);
