@@ -8,7 +8,7 @@
 import { formatPlain } from '../../equations';
 import { vec3 } from '../../math';
 import type { Vec3 } from '../../math';
-import { createSlider, uniqueId, type Slider } from '../../ui/controls';
+import { createButton, createSlider, uniqueId, type Slider } from '../../ui/controls';
 import { COLORS } from './scene';
 import {
   AXIS_PRESETS,
@@ -62,14 +62,8 @@ const CASE_LABELS: Record<ProofCase, string> = {
 const close = (a: Vec3, b: Vec3): boolean =>
   Math.abs(a.x - b.x) < 1e-9 && Math.abs(a.y - b.y) < 1e-9 && Math.abs(a.z - b.z) < 1e-9;
 
-const toggle = (label: string, onClick: () => void): HTMLButtonElement => {
-  const b = document.createElement('button');
-  b.type = 'button';
-  b.className = 'control-toggle';
-  b.textContent = label;
-  b.addEventListener('click', onClick);
-  return b;
-};
+const toggle = (label: string, onClick: () => void): HTMLButtonElement =>
+  createButton(label, onClick, 'control-toggle');
 
 const group = (color: string, legend: string): HTMLFieldSetElement => {
   const box = document.createElement('fieldset');
@@ -137,15 +131,14 @@ export function createProofControls(
   note.setAttribute('role', 'status');
   const stepRow = document.createElement('div');
   stepRow.className = 'rp-steps';
-  const prevStep = toggle('← Previous step', () => {
+  const stepBy = (delta: number): void => {
     const state = get();
-    if (state.step > 1) set({ ...state, step: state.step - 1 });
-  });
-  const nextStep = toggle('Next step →', () => {
-    const state = get();
-    if (state.step < STEP_COUNTS[state.case]) set({ ...state, step: state.step + 1 });
-  });
-  prevStep.className = nextStep.className = 'control-button rp-step-button';
+    const step = Math.min(STEP_COUNTS[state.case], Math.max(1, state.step + delta));
+    if (step !== state.step) set({ ...state, step });
+  };
+  const stepClass = 'control-button rp-step-button';
+  const prevStep = createButton('← Previous step', () => stepBy(-1), stepClass);
+  const nextStep = createButton('Next step →', () => stepBy(1), stepClass);
   const stepCount = document.createElement('span');
   stepCount.className = 'rp-step-count';
   stepCount.setAttribute('aria-live', 'polite');

@@ -239,10 +239,10 @@ export function createProofScene(stage: Stage): ProofScene {
       // r = cos θ + u sin θ: its vector part beside the axis, its scalar part as a bar.
       const t = rad(state.theta);
       const sign = state.neg ? -1 : 1;
-      const side = v3(decompose({ x: 0, y: 0, z: 1 }, state.u).perpendicular);
-      const beside = (
-        side.length() > 0.1 ? side.normalize() : new THREE.Vector3(1, 0, 0)
-      ).multiplyScalar(-0.12);
+      // A direction across u, to set things beside the axis (k's part across u, else i).
+      const kAcross = v3(decompose({ x: 0, y: 0, z: 1 }, state.u).perpendicular);
+      const across = kAcross.length() > 0.1 ? kAcross.normalize() : new THREE.Vector3(1, 0, 0);
+      const beside = across.clone().multiplyScalar(-0.12);
       // A non-pure u = s + √(1 − s²) û keeps only √(1 − s²) of its length in its vector part.
       const vectorShare = state.nonPure ? Math.sqrt(1 - state.s * state.s) : 1;
       const rPart = u.clone().multiplyScalar(1.75 * sign * vectorShare * Math.sin(t));
@@ -261,15 +261,10 @@ export function createProofScene(stage: Stage): ProofScene {
       rFill.style.width = `${Math.abs(Math.max(-1, Math.min(1, w))) * 50}%`;
 
       // The terms of the line on show. Along u (case 1) they would hide in the axis: beside it.
-      const arrows = stepArrows(state);
+      const line = currentStep(state);
+      const arrows = stepArrows(line);
       const aside =
-        along && perp.length() < 1e-6
-          ? v3(decompose({ x: 0, y: 0, z: 1 }, state.u).perpendicular).length() > 0.1
-            ? v3(decompose({ x: 0, y: 0, z: 1 }, state.u).perpendicular)
-                .normalize()
-                .multiplyScalar(0.16)
-            : new THREE.Vector3(0.16, 0, 0)
-          : new THREE.Vector3();
+        along && perp.length() < 1e-6 ? across.clone().multiplyScalar(0.16) : new THREE.Vector3();
       const view = stage.camera.getWorldDirection(new THREE.Vector3());
       const centre = new THREE.Vector3();
       for (const a of arrows) centre.add(v3(a.to, k));
@@ -312,7 +307,6 @@ export function createProofScene(stage: Stage): ProofScene {
         }
       });
 
-      const line = currentStep(state);
       stage.describe(
         `Line ${line.index} of case ${line.case}: ${line.title}. The blue arrows are its terms, ${line.terms.map((x) => x.label).join(', ')}, head to tail. ` +
           (along

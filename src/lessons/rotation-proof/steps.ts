@@ -31,7 +31,15 @@ import {
   type Quat,
   type Vec3,
 } from '../../math';
-import { caseVector, decompose, rad, uQuat, type ProofCase, type ProofState } from './state';
+import {
+  STEP_COUNTS,
+  caseVector,
+  decompose,
+  rad,
+  uQuat,
+  type ProofCase,
+  type ProofState,
+} from './state';
 
 const T = String.raw;
 
@@ -283,8 +291,7 @@ const valueTex = (q: Quat): string =>
 
 /** The step on show as a panel: the line with its terms, each term's value, and the check. */
 export function stepView(state: ProofState): EquationView {
-  const steps = proofSteps(state);
-  const s = steps[Math.min(steps.length, Math.max(1, state.step)) - 1]!;
+  const s = currentStep(state);
   const rhs = s.terms
     .map((t, i) => (i > 0 && !t.tex.startsWith('-') ? `+ ${t.tex}` : t.tex))
     .join(' ');
@@ -306,7 +313,7 @@ export function stepView(state: ProofState): EquationView {
   } else if (state.nonPure && s.holdsAnyway) notes.push(s.holdsAnyway);
   return {
     id: 'proof-step',
-    label: `Case ${s.case}, line ${s.index} of ${steps.length}`,
+    label: `Case ${s.case}, line ${s.index} of ${STEP_COUNTS[s.case]}`,
     title: s.title,
     symbolic,
     substituted: T`\begin{aligned} ${lines.join(' \\\\ ')} \end{aligned}`,
@@ -315,9 +322,8 @@ export function stepView(state: ProofState): EquationView {
   };
 }
 
-/** The terms of the step on show, as vectors for the figure, head to tail. */
-export function stepArrows(state: ProofState): { label: string; from: Vec3; to: Vec3 }[] {
-  const s = currentStep(state);
+/** The terms of a line, as vectors for the figure, head to tail. */
+export function stepArrows(s: ProofStep): { label: string; from: Vec3; to: Vec3 }[] {
   let at: Vec3 = { x: 0, y: 0, z: 0 };
   return s.terms.map((t) => {
     const v = vectorPart(t.value);

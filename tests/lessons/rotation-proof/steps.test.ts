@@ -13,6 +13,7 @@ import {
 } from '../../../src/lessons/rotation-proof/state';
 import {
   checkStep,
+  currentStep,
   proofSteps,
   stepArrows,
   stepView,
@@ -116,7 +117,7 @@ describe('the proof of Thm 2.2.2, line by line', () => {
 
   it('draws a line’s terms head to tail, ending at their sum', () => {
     const s = state({ case: '2', step: 5, theta: 30 });
-    const arrows = stepArrows(s);
+    const arrows = stepArrows(currentStep(s));
     expect(arrows).toHaveLength(3);
     expect(arrows[0]!.from).toEqual({ x: 0, y: 0, z: 0 });
     expect(arrows[1]!.from).toEqual(arrows[0]!.to);
