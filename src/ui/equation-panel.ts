@@ -607,8 +607,10 @@ class MathArea {
       this.narrowed = true;
       this.element.dataset.settling = '';
     }
-    // Patching the MathML lays it out again (it is hidden, not skipped): during a drag that would
-    // land in the next change's layout, so it waits, with the gaps, until the controls rest.
+    // Patching the MathML lays it out again (it is hidden, not skipped), and so does closing the
+    // gaps: during a drag that would land in the next change's layout, so both wait until the
+    // controls rest, however long they move. Playback never rests, and the numbers keep the
+    // room of the widest they have been, so the equation holds still while it plays.
     this.lastPatch = now;
     this.cancelMath ??= whenRested(
       () => this.lastPatch,
@@ -763,7 +765,6 @@ export function createEquationPanel(
         // for another callback (and another layout).
         math.flush();
       },
-      Infinity,
     );
   };
 

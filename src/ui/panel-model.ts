@@ -33,16 +33,27 @@ export function checkLine(check: Check): CheckLine {
  * are a function's (`\arccos(-0.5)`), so only the number inside them is the slot. An angle in
  * degrees is a number with or without its point: with three significant digits, 99.0° is followed
  * by 100°, and a slider swept through ±100° would otherwise render its equation again at each step.
+ * A control word ends at its first non-letter, so `\cdot0.300` is `\cdot` and a live number, and
+ * `\cdot(-0.300)` a factor in parentheses: left unmarked, every step of a drag would change the
+ * shape and render the whole equation again.
  */
-const NUMBER =
-  /(?<![\w.\\])(?:\((?:-?\d+\.\d+|0)\)|-?\d+\.\d+|-?\d+(?=\^\\circ))(?![\d.]|\s*(?:em|ex|pt|mu|px|cm|mm|in)\b)/;
-/** The sign of a later term of a sum, ` + 0.500` or ` - 0.500` (formatter `term()`). */
-const SIGN = /(?<= )[+-](?= \d+\.\d+)/;
+const AFTER_COMMAND = String.raw`(?<=\\[a-zA-Z]+)`;
+/** Parentheses after an operator's control word are a factor's, not a function's (`\arccos(`). */
+const AFTER_OPERATOR = String.raw`(?<=\\(?:cdot|times))`;
+const NUMBER = new RegExp(
+  String.raw`(?:(?:(?<![\w.\\])|${AFTER_OPERATOR})\((?:-?\d+\.\d+|0)\)|(?:(?<![\w.\\])|${AFTER_COMMAND})(?:-?\d+\.\d+|-?\d+(?=\^\\circ)))(?![\d.]|\s*(?:em|ex|pt|mu|px|cm|mm|in)\b)`,
+);
+/**
+ * The sign of a later term of a sum: ` + 0.500`, ` - 0.500` or ` + 0` (formatter `term()`), or the
+ * plus before a factor in parentheses, ` + (-0.500)`, so that a term passing through 0 (where its
+ * parentheses go and a sign slot would appear) keeps the equation's shape.
+ */
+const SIGN = /(?<= )[+-](?= (?:\d+\.\d+|0(?![\w.])|\())/;
 /**
  * The formatter's exact zero, `0` (it never writes `0.000`): a number that passes through zero is
  * still a slot. Digits after a letter, `_`, `^` or another digit are symbolic (`p_0`, `q_{0}`, `10`).
  */
-const ZERO = /(?<![\w.\\^])(?<!_\{)0(?![\w.])/;
+const ZERO = new RegExp(String.raw`(?:(?<![\w.\\^])|${AFTER_COMMAND})(?<!_\{)0(?![\w.])`);
 const SLOT = new RegExp(`${NUMBER.source}|${SIGN.source}|${ZERO.source}`, 'g');
 
 /** Attribute that tags a live slot in KaTeX's HTML (`\htmlData{qn=3}{…}` gives `data-qn="3"`). */

@@ -7,9 +7,6 @@ import { setText } from './text';
 /** How long the controls must rest before deferred work runs, in ms. */
 export const SETTLE_MS = 400;
 
-/** The longest deferred work waits while the controls keep moving (playback never rests), in ms. */
-export const MAX_WAIT_MS = 2000;
-
 /**
  * Runs `work` once `deadline()` (a `performance.now()` time) has passed. A drag moves the deadline
  * on every step, and this does not restart a timer each time: the one timer looks at the deadline
@@ -28,18 +25,13 @@ export function atDeadline(deadline: () => number, work: () => void): () => void
 
 /**
  * Runs `work` once nothing has changed for {@link SETTLE_MS} (`last` gives the time of the latest
- * change) and the browser is idle, or after `maxWait` ms at the latest (default
- * {@link MAX_WAIT_MS}): what is on screen must catch up during playback, which changes the numbers
- * every 200 ms and never rests. Work for what is off screen passes `Infinity`: it waits for the
- * controls to rest, or for its element to scroll into view.
+ * change) and the browser is idle. It has no deadline: work deferred this way (the MathML, what
+ * is off screen) waits out a drag or a playback however long it lasts, because running it
+ * midway costs the input it lands on a relayout (a 2 s deadline made every 17th step of a drag
+ * on #/cross-product cost 30 ms). Pause and release are rests.
  */
-export function whenRested(
-  last: () => number,
-  work: () => void,
-  maxWait: number = MAX_WAIT_MS,
-): () => void {
-  const start = performance.now();
-  const deadline = () => Math.min(last() + SETTLE_MS, start + maxWait);
+export function whenRested(last: () => number, work: () => void): () => void {
+  const deadline = () => last() + SETTLE_MS;
   let cancelTimer: (() => void) | null = null;
   let cancelIdle: (() => void) | null = null;
   const wait = (): void => {
@@ -143,7 +135,6 @@ export function createLiveViews(): LiveViews {
         cancel = null;
         flush();
       },
-      Infinity,
     );
   };
 

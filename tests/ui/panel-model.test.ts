@@ -75,6 +75,11 @@ describe('number slots', () => {
     expect(changed).toContainEqual(['+', '-']);
   });
 
+  it('mark a number written straight after a control word, as in \\cdot0.300, so a drag patches it', () => {
+    const p = prepareTex('0.300\\cdot0.400\\,\\mathbf{i} + 0.300\\cdot(-0.400) + 2\\cdot0');
+    expect(p.values).toEqual(['0.300', '0.400', '+', '0.300', '(-0.400)', '0']);
+  });
+
   it('keep the shape when a number becomes the formatter’s exact 0', () => {
     const a = prepareTex(eq3(vec3(1, 2, 3), vec3(-2, 1, 0.5)).substituted);
     const b = prepareTex(eq3(vec3(0, 2, 3), vec3(-2, 1, 0.5)).substituted);

@@ -3,7 +3,7 @@
  * latest update waits for the controls to rest or for the view to scroll into sight.
  */
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { atDeadline, createLiveViews, SETTLE_MS } from '../../src/ui/rest';
+import { atDeadline, createLiveViews, SETTLE_MS, whenRested } from '../../src/ui/rest';
 
 /** A stand-in for IntersectionObserver that the test drives by hand. */
 class FakeObserver {
@@ -70,6 +70,33 @@ describe('atDeadline', () => {
     cancel();
     vi.advanceTimersByTime(1000);
     expect(runs).toBe(0);
+  });
+});
+
+describe('whenRested', () => {
+  beforeEach(() => vi.useFakeTimers());
+  afterEach(() => vi.useRealTimers());
+
+  it('waits out a drag however long it lasts, and runs once, after the controls rest', () => {
+    let last = performance.now();
+    let runs = 0;
+    whenRested(
+      () => last,
+      () => (runs += 1),
+    );
+    // A drag: one change every 120 ms for 6 s, three times the old 2 s deadline.
+    for (let t = 0; t < 6000; t += 120) {
+      vi.advanceTimersByTime(120);
+      last = performance.now();
+      expect(runs, `at ${t} ms into the drag`).toBe(0);
+    }
+    vi.advanceTimersByTime(SETTLE_MS - 10);
+    expect(runs).toBe(0);
+    // The rest, then the idle callback (a timer where requestIdleCallback is missing).
+    vi.advanceTimersByTime(400);
+    expect(runs).toBe(1);
+    vi.advanceTimersByTime(5000);
+    expect(runs).toBe(1);
   });
 });
 

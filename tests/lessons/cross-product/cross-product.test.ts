@@ -18,6 +18,7 @@ import {
   panels,
 } from '../../../src/lessons/cross-product/equations';
 import { sceneScale } from '../../../src/lessons/cross-product/scene';
+import { prepareTex } from '../../../src/ui/panel-model';
 
 const pureState = (q: [number, number, number], r: [number, number, number]): CrossState => ({
   q: vec3(...q),
@@ -148,6 +149,22 @@ describe('cross-product panels', () => {
     expect(view.check.status).toBe('undefined');
     expect(view.substituted).toContain('undefined');
     expect(view.substituted).not.toMatch(/NaN/);
+  });
+});
+
+describe('cross-product panels while a slider is dragged', () => {
+  it('keep every panel’s shape as any component sweeps its range, through 0, so each step patches numbers', () => {
+    const shapes = (s: CrossState) =>
+      panels(s).map((v) => `${v.id}: ${prepareTex(v.substituted).shape}`);
+    const first = shapes(DEFAULT_STATE);
+    for (const which of ['q', 'r'] as const) {
+      for (const axis of ['x', 'y', 'z'] as const) {
+        for (let k = -60; k <= 60; k++) {
+          const s = { ...DEFAULT_STATE, [which]: { ...DEFAULT_STATE[which], [axis]: k / 10 } };
+          expect(shapes(s), `${which}.${axis} = ${k / 10}`).toEqual(first);
+        }
+      }
+    }
   });
 });
 
