@@ -1,7 +1,7 @@
 /**
  * §2 and §2.1, algebra: Def 2.0.1, Eq 1, Table 1 and Thm 2.1.1.
  */
-import { add, identity, inverse, multiply, norm, quat, scale, sub } from '../math';
+import { add, conjugate, identity, inverse, multiply, norm, quat, scale, sub } from '../math';
 import type { Quat } from '../math';
 import { checkResidual, notApplicable, quatDistance, quatScale, worst } from './check';
 import {
@@ -25,13 +25,16 @@ function fromCoefficients(a: number, b: number, c: number, d: number): Quat {
 }
 
 /**
- * Def 2.0.1: `q = a + b i + c j + d k`. The check rebuilds q from its four coefficients with the
- * paper's form; the printed form (E1, `… + c k`) misses by |d − c|.
+ * Def 2.0.1: `q = a + b i + c j + d k`. The check reads each coefficient back from q with a
+ * product (b = S(q i*), the part of q along i), not by copying q's fields, rebuilds q with the
+ * paper's form and compares; the printed form (E1, `… + c k`) misses by |d − c|.
  */
 export function def201(q: Quat): EquationView {
   const coeffs = `(a, b, c, d) = (${num(q.w)}, ${num(q.x)}, ${num(q.y)}, ${num(q.z)})`;
-  const correct = fromCoefficients(q.w, q.x, q.y, q.z);
-  const printed = printedDef201(q.w, q.x, q.y, q.z);
+  const along = (unit: Quat): number => multiply(q, conjugate(unit)).w;
+  const [a, b, c, d] = [along(identity), along(I), along(J), along(K)];
+  const correct = fromCoefficients(a, b, c, d);
+  const printed = printedDef201(a, b, c, d);
   const scaleQ = quatScale(q);
   return {
     id: 'def201',
@@ -119,34 +122,87 @@ function tableResidual(
   return worstResidual;
 }
 
+/** An explanation the lesson adds under the worked product: TeX lines, each with its check. */
+export interface TableExplanation {
+  readonly tex: string;
+  readonly check: Check;
+}
+
 /**
  * Table 1 (row × column). The check compares all nine entries with the math module's Hamilton
  * product; the printed table (E2, row k) fails by 2. `cell` picks the entry whose product the
- * substituted form spells out.
+ * substituted form spells out, under the table so that it fits the panel; `explain` adds how that
+ * product follows from Eq 1, and its check joins the panel's.
  */
 export function table1(
   cell: { row: Imaginary; col: Imaginary } = { row: 'k', col: 'i' },
+  explain?: TableExplanation,
 ): EquationView {
   const a = STANDARD_UNITS[cell.row];
   const b = STANDARD_UNITS[cell.col];
   const product = multiply(a, b);
   const spelled = (table: typeof CORRECT_TABLE_1) =>
-    String.raw`${tableTex(table, cell)} \qquad \mathbf{${cell.row}}\,\mathbf{${cell.col}} = ${quatParen(a)}${quatParen(b)} = ${quatTex(product)}, \ \text{table: } ${unitTex(table[cell.row][cell.col])}`;
+    String.raw`\begin{gathered} ${tableTex(table, cell)} \\[4pt] \mathbf{${cell.row}}\,\mathbf{${cell.col}} = ${quatParen(a)}${quatParen(b)} = ${quatTex(product)}, \ \text{table: } ${unitTex(table[cell.row][cell.col])}${explain ? String.raw` \\[4pt] ${explain.tex}` : ''} \end{gathered}`;
+  const withExplanation = (check: Check): Check => (explain ? worst(check, explain.check) : check);
+  const entry = (table: typeof CORRECT_TABLE_1): string =>
+    table[cell.row][cell.col].replace('-', '\u2212');
+  const note = `Read a cell as (row)·(column): row ${cell.row}, column ${cell.col} is ${cell.row}·${cell.col} = ${entry(CORRECT_TABLE_1)}.`;
   return {
     id: 'table1',
     label: 'Table 1',
     title: 'Quaternion characteristics (row × column)',
     symbolic: tableTex(CORRECT_TABLE_1),
     substituted: spelled(CORRECT_TABLE_1),
-    check: checkResidual(tableResidual(CORRECT_TABLE_1)),
-    notes: ['Read a cell as (row)·(column): the row k, column i entry is k·i.'],
+    check: withExplanation(checkResidual(tableResidual(CORRECT_TABLE_1))),
+    notes: [note],
     erratum: {
       id: 'E2',
       printedNote: String.raw`\mathbf{k}\mathbf{i} = -\mathbf{j},\ \mathbf{k}\mathbf{j} = \mathbf{i}`,
       printed: {
         symbolic: tableTex(PRINTED_TABLE_1),
         substituted: spelled(PRINTED_TABLE_1),
-        check: checkResidual(tableResidual(PRINTED_TABLE_1)),
+        check: withExplanation(checkResidual(tableResidual(PRINTED_TABLE_1))),
+      },
+    },
+  };
+}
+
+/**
+ * Thm 2.1.2, corrected (E5): span{1, i, j} is not closed under multiplication. The panel tries to
+ * write ij as a + bi + cj: the least-squares coefficients (each the part of ij along 1, i, j,
+ * read with a product as in Def 2.0.1) leave ij − (a + bi + cj), whose size is checked against
+ * the part of ij along k, read on its own; it is 1, so no real a, b, c will do. The printed
+ * theorem says the quaternions themselves are not closed: with k in the basis the leftover is 0,
+ * and the printed claim falls short by the whole leftover of the corrected one.
+ */
+export function thm212(): EquationView {
+  const ij = multiply(I, J);
+  const along = (unit: Quat): number => multiply(ij, conjugate(unit)).w;
+  const [a, b, c] = [along(identity), along(I), along(J)];
+  const best = fromCoefficients(a, b, c, 0);
+  const leftover = norm(sub(ij, best));
+  const kPart = Math.abs(along(K));
+  const full = fromCoefficients(a, b, c, along(K));
+  const leftoverAll = norm(sub(ij, full));
+  const coefficients = String.raw`(a, b, c) = (${num(a)}, ${num(b)}, ${num(c)})`;
+  return {
+    id: 'thm212',
+    label: 'Thm 2.1.2',
+    title: 'span{1, i, j} is not closed under multiplication',
+    symbolic: String.raw`\mathbf{i}, \mathbf{j} \in \operatorname{span}\{1, \mathbf{i}, \mathbf{j}\} \text{ but } \mathbf{i}\mathbf{j} \notin \operatorname{span}\{1, \mathbf{i}, \mathbf{j}\}`,
+    substituted: String.raw`\begin{aligned} \mathbf{i}\mathbf{j} &= ${quatTex(ij)} \\ \text{best } a + b\mathbf{i} + c\mathbf{j} &: ${coefficients} \\ |\mathbf{i}\mathbf{j} - (a + b\mathbf{i} + c\mathbf{j})| &= ${num(leftover)} = |S(\mathbf{i}\mathbf{j}\,\mathbf{k}^*)| \end{aligned}`,
+    check: checkResidual(Math.abs(leftover - kPart)),
+    notes: [
+      `The closest a + bi + cj (least squares) still misses ij by ${num(leftover)}, the k part: no real a, b, c will do, so 1, i, j are not closed and k is needed.`,
+    ],
+    erratum: {
+      id: 'E5',
+      printedNote: String.raw`\text{the quaternions are not closed under multiplication}`,
+      printed: {
+        symbolic: String.raw`\text{the quaternions are not closed under multiplication}`,
+        substituted: String.raw`\begin{aligned} \mathbf{i}\mathbf{j} &= ${quatTex(ij)} \\ |\mathbf{i}\mathbf{j} - (a + b\mathbf{i} + c\mathbf{j} + d\mathbf{k})| &= ${num(leftoverAll)} \ \text{at } d = ${num(along(K))} \end{aligned}`,
+        // With k in the basis nothing is left over: "not closed" falls short by all of it.
+        check: checkResidual(leftover - leftoverAll),
       },
     },
   };

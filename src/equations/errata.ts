@@ -47,6 +47,7 @@ export const LESSON_PARAMS: Readonly<Record<LessonId, Readonly<Record<string, st
     r: 'quaternion w,x,y,z',
     s: 'quaternion w,x,y,z',
     cell: 'Table 1 entry, row then column: ki, kj, ij, …',
+    step: 'how far the walk through ij = k and ji = −k has gone, 1 … 10',
   },
   'cross-product': { q: 'vector x,y,z (pure quaternion q)', r: 'vector x,y,z (pure quaternion r)' },
   'rotation-proof': {
@@ -163,7 +164,7 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\text{the quaternions are not closed under multiplication}`,
     correct: T`\operatorname{span}\{1, \mathbf{i}, \mathbf{j}\} \text{ is not closed: } \mathbf{i}\mathbf{j} \notin \operatorname{span}\{1, \mathbf{i}, \mathbf{j}\};\ \ 0 = (ac - b) + \mathbf{i}(a + bc) + \mathbf{j}(c^2 + 1)`,
     why: 'ℍ is closed (it is a division algebra); the proof shows that 1, i, j alone are not, which is why k is needed (and its lines should read −j = −b + ia + c(ij), −j = −b + ia + c(a + ib + jc)).',
-    link: { lesson: 'algebra', params: { cell: 'ij' }, equation: 'table1' },
+    link: { lesson: 'algebra', params: {}, equation: 'thm212', printed: true },
   },
   {
     id: 'P2',

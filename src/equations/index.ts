@@ -34,7 +34,17 @@ export {
   vecDistance,
   worst,
 } from './check';
-export { STANDARD_UNITS, def201, eq1, table1, thm211, type Product, type Units } from './algebra';
+export {
+  STANDARD_UNITS,
+  def201,
+  eq1,
+  table1,
+  thm211,
+  thm212,
+  type Product,
+  type TableExplanation,
+  type Units,
+} from './algebra';
 export { asQuat, eq2, eq3, eq4, type QuatLike } from './cross-product';
 export { thm221, thm222 } from './rotation';
 export {

@@ -272,6 +272,50 @@ export function createButton(
   return element;
 }
 
+export interface Stepper {
+  /** The row: "← Previous step", the count ("Line 2 of 5"), "Next step →". */
+  readonly element: HTMLElement;
+  readonly previous: HTMLButtonElement;
+  readonly next: HTMLButtonElement;
+  /** Shows step `step` of `total`, counted as `noun` ("Line", "Step"). */
+  set(step: number, total: number, noun?: string): void;
+}
+
+/**
+ * Previous / Next step buttons around a count, for a walk through the lines of a proof or a
+ * derivation. `onStep(±1)` asks for the neighbouring step; the caller clamps and calls `set`.
+ */
+export function createStepper(onStep: (delta: -1 | 1) => void, className = ''): Stepper {
+  const element = document.createElement('div');
+  element.className = `stepper ${className}`.trim();
+  const previous = createButton(
+    '← Previous step',
+    () => onStep(-1),
+    'control-button stepper-button',
+  );
+  const next = createButton('Next step →', () => onStep(1), 'control-button stepper-button');
+  const count = document.createElement('span');
+  count.className = 'stepper-count';
+  count.setAttribute('aria-live', 'polite');
+  element.append(previous, count, next);
+  return {
+    element,
+    previous,
+    next,
+    set(step, total, noun = 'Step') {
+      const text = `${noun} ${step} of ${total}`;
+      if (count.textContent !== text) count.textContent = text;
+      // aria-disabled, not disabled: a disabled button drops the keyboard focus on the last step.
+      // Written only on a change: lessons call this on every update, a slider's too.
+      const first = String(step <= 1);
+      const last = String(step >= total);
+      if (previous.getAttribute('aria-disabled') !== first)
+        previous.setAttribute('aria-disabled', first);
+      if (next.getAttribute('aria-disabled') !== last) next.setAttribute('aria-disabled', last);
+    },
+  };
+}
+
 export interface SelectOptions<T extends string> {
   readonly label: string;
   readonly options: readonly { readonly value: T; readonly label: string }[];

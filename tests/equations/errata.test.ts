@@ -18,6 +18,7 @@ import {
   table1,
   taitBryanR,
   thm211,
+  thm212,
   type EquationView,
   type Imaginary,
 } from '../../src/equations';
@@ -60,6 +61,8 @@ function linkedView(equation: string, p: Readonly<Record<string, string>>): Equa
       const cell = p.cell ?? 'ki';
       return table1({ row: cell[0] as Imaginary, col: cell[1] as Imaginary });
     }
+    case 'thm212':
+      return thm212();
     case 'thm211':
       return thm211(q4(p.q ?? '1,0,0,0'), q4(p.r ?? '1,0,0,0'), q4(p.s ?? '1,0,0,0'));
     case 'eq3':
@@ -173,6 +176,7 @@ describe('the errata data', () => {
       'E1',
       'E2',
       'E3',
+      'E5',
       'E6',
       'T3',
       'T4',

@@ -15,6 +15,7 @@ import {
   quatTex,
   table1,
   thm211,
+  thm212,
   worst,
   type EquationView,
 } from '../../equations';
@@ -31,6 +32,7 @@ import {
   vectorPart,
 } from '../../math';
 import type { Quat } from '../../math';
+import { cellDerivation, lineCheck, whyTex, wordTex } from './derive';
 import { cellParts, commutator, type AlgebraState } from './state';
 
 const T = String.raw;
@@ -42,18 +44,30 @@ function quatScale(...qs: readonly Quat[]): number {
   );
 }
 
-/** §2.1: adding quaternions adds the coefficients of 1, i, j and k separately. */
-export function additionView(s: AlgebraState): EquationView {
+/**
+ * §2.1: adding quaternions adds the coefficients of 1, i, j and k separately. The check does not
+ * add them again: it tests the sum against |q + r|² = |q|² + |r|² + 2 S(q r*), whose right side
+ * comes from the absolute values and a product, so a wrong sum (one that dropped or doubled a
+ * coefficient) fails. `plus` lets a test supply such a wrong sum.
+ */
+export function additionView(
+  s: AlgebraState,
+  plus: (q: Quat, r: Quat) => Quat = add,
+): EquationView {
   const { q, r } = s;
-  const sum = add(q, r);
-  const byHand = quat(q.w + r.w, q.x + r.x, q.y + r.y, q.z + r.z);
+  const sum = plus(q, r);
+  const lhs = norm(sum) ** 2;
+  const rhs = norm(q) ** 2 + norm(r) ** 2 + 2 * multiply(q, conjugate(r)).w;
   return {
     id: 'addition',
     label: '§2.1',
     title: 'Addition, coefficient by coefficient',
     symbolic: T`(a_1 + b_1\mathbf{i} + c_1\mathbf{j} + d_1\mathbf{k}) + (a_2 + b_2\mathbf{i} + c_2\mathbf{j} + d_2\mathbf{k}) = (a_1 + a_2) + (b_1 + b_2)\mathbf{i} + (c_1 + c_2)\mathbf{j} + (d_1 + d_2)\mathbf{k}`,
-    substituted: T`\begin{aligned} \mathbf{q} + \mathbf{r} &= ${quatParen(q)} + ${quatParen(r)} \\ &= ${quatTex(sum)} \end{aligned}`,
-    check: checkResidual(quatDistance(sum, byHand), quatScale(sum)),
+    substituted: T`\begin{aligned} \mathbf{q} + \mathbf{r} &= ${quatParen(q)} + ${quatParen(r)} \\ &= ${quatTex(sum)} \\ |\mathbf{q} + \mathbf{r}|^2 &= ${num(lhs)} = |\mathbf{q}|^2 + |\mathbf{r}|^2 + 2\,S(\mathbf{q}\mathbf{r}^*) \end{aligned}`,
+    check: checkResidual(Math.abs(lhs - rhs), Math.max(1, rhs, lhs)),
+    notes: [
+      'The check adds nothing twice: |q + r|² must equal |q|² + |r|² + 2 S(q r*), which uses the absolute values and a product instead.',
+    ],
   };
 }
 
@@ -81,9 +95,14 @@ export function commuteView(s: AlgebraState): EquationView {
   };
 }
 
-/** Table 1 for the picked entry, with E2 (row k) one switch away. */
+/** Table 1 for the picked entry, with how it follows from Eq 1, and E2 (row k) one switch away. */
 export function tableView(s: AlgebraState): EquationView {
-  return table1(cellParts(s.cell));
+  const relations = cellDerivation(s.cell);
+  const lines = relations.map((r) => T`${wordTex(r.lhs)} &= ${wordTex(r.rhs)} && ${whyTex(r)}`);
+  return table1(cellParts(s.cell), {
+    tex: T`\begin{aligned} ${lines.join(' \\\\ ')} \end{aligned}`,
+    check: worst(...relations.map((r) => lineCheck(r.lhs, r.rhs))),
+  });
 }
 
 /** The conjugate q* = Sq − Vq, |q|, |qr| = |q||r| and the inverse q* over |q|²; q = 0 has none. */
@@ -158,4 +177,5 @@ export const panels = (s: AlgebraState): EquationView[] => [
   commuteView(s),
   propertiesView(s),
   conjugateView(s),
+  thm212(),
 ];

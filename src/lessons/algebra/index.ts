@@ -14,9 +14,10 @@ import { commuteView, propertiesView } from './equations';
 import { parts } from './parts';
 import { createReadout } from './readout';
 import { createAlgebraScene } from './scene';
-import { UNIT, cellParts, schema, type AlgebraState } from './state';
+import { UNIT, cellParts, schema, type AlgebraState, type Cell } from './state';
 import { cycleDiagram } from './table';
 import { mountTableSection } from './table-section';
+import { createDerivationWalk } from './walk';
 import './algebra.css';
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
@@ -27,13 +28,17 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const scene = createAlgebraScene(stage);
   const text = mountLessonText(slots.text, parts, state, { url });
 
+  // The Table 1 entry just picked, drawn in the figure until q, r or s change again.
+  let cellShown: Cell | null = null;
   const table = mountTableSection(text, {
-    pick: (cell) => set({ ...state, cell }),
+    pick: (cell) => set({ ...state, cell }, undefined, cell),
     multiply: () => {
       const { row, col } = cellParts(state.cell);
       set({ ...state, q: UNIT[row], r: UNIT[col] });
     },
   });
+  const walk = createDerivationWalk(() => state, set);
+  text.controls('derive').append(walk.element);
   const q8 = text.figure('q8');
   q8.classList.add('al-figure');
   q8.prepend(cycleDiagram());
@@ -54,16 +59,21 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     : null;
 
   function render(): void {
-    scene.update(state);
+    scene.update(state, cellShown);
     text.update(state);
     key?.update(state);
     table.update(state);
+    walk.update(state);
     readout.update(state);
   }
 
-  /** `from` names the control that made the change, which keeps the student's text as typed. */
-  function set(next: AlgebraState, from?: ChangeSource): void {
+  /**
+   * `from` names the control that made the change, which keeps the student's text as typed;
+   * `cell` is a Table 1 entry just picked, for the figure to draw.
+   */
+  function set(next: AlgebraState, from?: ChangeSource, cell: Cell | null = null): void {
     state = next;
+    cellShown = cell;
     url.write(schema, state);
     controls.sync(state, from);
     render();
@@ -74,6 +84,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   return {
     dispose() {
       table.dispose();
+      walk.element.remove();
       text.dispose();
       key?.dispose();
       controls.dispose();

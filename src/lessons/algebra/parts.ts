@@ -1,9 +1,10 @@
 /**
  * What `lesson.md` may name (see src/equations/lesson-text.ts): §2 and §2.1's panels in the
  * paper's order, the two live values the prose quotes (ij worked out, and how many pairs of Q8
- * commute), the box for the "multiply this entry" button, and the figures for Table 1 and Q8.
+ * commute), the boxes for the ij = k walk and the "multiply this entry" button, and the figures
+ * for Table 1 and Q8.
  */
-import { quatPlain, type LessonParts } from '../../equations';
+import { quatPlain, thm212, type LessonParts } from '../../equations';
 import { defaultsOf } from '../../ui/url-state';
 import {
   additionView,
@@ -36,11 +37,12 @@ export const parts: LessonParts<AlgebraState> = {
     commute: (s) => [commuteView(s)],
     properties: (s) => [propertiesView(s)],
     conjugate: (s) => [conjugateView(s)],
+    thm212: () => [thm212()],
   },
   live: {
     ij: () => IJ_TEXT,
     q8: () => Q8_TEXT,
   },
-  controls: ['try'],
+  controls: ['derive', 'try'],
   figures: ['table1', 'q8'],
 };

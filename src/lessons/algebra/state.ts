@@ -5,7 +5,8 @@
  */
 import { cross, length, multiply, norm, quat, sub, vectorPart } from '../../math';
 import type { Quat } from '../../math';
-import { enumParam, quatParam } from '../../ui/url-state';
+import { enumParam, intParam, quatParam } from '../../ui/url-state';
+import { STEP_TOTAL } from './derive';
 
 export const IMAGINARY = ['i', 'j', 'k'] as const;
 export type Imaginary = (typeof IMAGINARY)[number];
@@ -18,6 +19,8 @@ export interface AlgebraState {
   readonly s: Quat;
   /** Table 1 entry, row then column: `ki` is k·i. */
   readonly cell: Cell;
+  /** How far the walk through ij = k and ji = −k has gone, from 1 (see ./derive). */
+  readonly step: number;
 }
 
 /** The paper's addition example (§2.1): (1 + 2i + 3j + 4k) + (−2 + 3i − j + 4k). */
@@ -30,9 +33,16 @@ export const schema = {
   r: quatParam({ default: DEFAULT_R }),
   s: quatParam({ default: DEFAULT_S }),
   cell: enumParam(CELLS, 'ki'),
+  step: intParam({ default: 1, min: 1, max: STEP_TOTAL }),
 };
 
-export const DEFAULT_STATE: AlgebraState = { q: DEFAULT_Q, r: DEFAULT_R, s: DEFAULT_S, cell: 'ki' };
+export const DEFAULT_STATE: AlgebraState = {
+  q: DEFAULT_Q,
+  r: DEFAULT_R,
+  s: DEFAULT_S,
+  cell: 'ki',
+  step: 1,
+};
 
 export function cellParts(cell: Cell): { row: Imaginary; col: Imaginary } {
   return { row: cell[0] as Imaginary, col: cell[1] as Imaginary };

@@ -151,17 +151,53 @@ export function createTable(onPick: (cell: Cell) => void): TableWidget {
   };
 }
 
+/** The powers of one element of Q8, x, x², … up to 1, each multiplied out by the math module. */
+export function powersOf(name: string): string[] {
+  const element = Q8_BY_NAME[name];
+  if (!element) return [];
+  const out: string[] = [];
+  let power = element;
+  for (let n = 1; n <= 4; n++) {
+    out.push(unitName(power));
+    if (unitName(power) === '1') break;
+    power = multiply(power, element);
+  }
+  return out;
+}
+
+const Q8_BY_NAME: Record<string, Quat> = {
+  '1': UNIT['1'],
+  '−1': { w: -1, x: 0, y: 0, z: 0 },
+  i: UNIT.i,
+  '−i': { w: 0, x: -1, y: 0, z: 0 },
+  j: UNIT.j,
+  '−j': { w: 0, x: 0, y: -1, z: 0 },
+  k: UNIT.k,
+  '−k': { w: 0, x: 0, y: 0, z: -1 },
+};
+
+/** What focusing or hovering an element of Q8 says: its powers, and the cycle they make. */
+export function powersText(name: string): string {
+  const powers = powersOf(name);
+  const base = name.startsWith('−') ? `(${name})` : name;
+  const spelled = powers
+    .map((p, n) => (n === 0 ? name : `${base}${['', '²', '³', '⁴'][n]} = ${p}`))
+    .join(', ');
+  return `Powers of ${name}: ${spelled}. ${name} has order ${powers.length}${powers.length === 4 ? `: it generates the cycle 1 → ${powers[0]} → ${powers[1]} → ${powers[2]} → 1` : ''}.`;
+}
+
 /**
  * Figure 1, the cycle diagram of the quaternion group Q8 (the paper's text calls it Figure 3): each
  * of i, j, k generates a cycle 1 → x → −1 → −x → 1. Inline SVG, drawn from the math module's
- * products (each arrow goes from g to g·x).
+ * products (each arrow goes from g to g·x). Each element is a tab stop: hovering or focusing it
+ * highlights its powers, and the line under the diagram spells them out.
  */
-export function cycleDiagram(): SVGSVGElement {
+export function cycleDiagram(): HTMLElement {
   const NS = 'http://www.w3.org/2000/svg';
   const svg = document.createElementNS(NS, 'svg');
   svg.setAttribute('viewBox', '0 0 360 260');
   svg.setAttribute('class', 'al-cycle');
-  svg.setAttribute('role', 'img');
+  svg.setAttribute('role', 'group');
   svg.setAttribute(
     'aria-label',
     'Cycle diagram of the quaternion group: three cycles of length four, 1 to i to −1 to −i, 1 to j to −1 to −j, and 1 to k to −1 to −k, sharing 1 and −1.',
@@ -215,6 +251,7 @@ export function cycleDiagram(): SVGSVGElement {
       path.setAttribute('stroke-width', '2.5');
       path.setAttribute('fill', 'none');
       path.setAttribute('marker-end', `url(#al-head-${name})`);
+      path.dataset.cycle = name;
       return path;
     };
     const shrink = (from: [number, number], to: [number, number]): [number, number] => {
@@ -240,7 +277,38 @@ export function cycleDiagram(): SVGSVGElement {
       { label: `−${name}`, at: down, colour: colours[name] },
     );
   }
+  const wrap = document.createElement('div');
+  wrap.className = 'al-cycle-wrap';
+  const status = document.createElement('p');
+  status.className = 'al-cycle-status';
+  status.setAttribute('aria-live', 'polite');
+  const hint = 'Hover over or focus an element to see its powers.';
+  status.textContent = hint;
+  const highlight = (name: string | null): void => {
+    const powers = name ? new Set(powersOf(name)) : null;
+    const cycle = name?.replace('−', '');
+    svg.classList.toggle('is-focused', name !== null);
+    for (const path of svg.querySelectorAll<SVGPathElement>('path[data-cycle]'))
+      path.classList.toggle(
+        'is-on',
+        powers !== null && powers.size === 4 && path.dataset.cycle === cycle,
+      );
+    for (const g of svg.querySelectorAll<SVGGElement>('g[data-element]'))
+      g.classList.toggle('is-on', powers?.has(g.dataset.element ?? '') ?? false);
+    status.textContent = name ? powersText(name) : hint;
+  };
   for (const node of nodes) {
+    const g = document.createElementNS(NS, 'g');
+    g.dataset.element = node.label;
+    g.setAttribute('class', 'al-node-g');
+    g.setAttribute('tabindex', '0');
+    g.setAttribute('role', 'button');
+    g.setAttribute('aria-label', `${node.label}: show its powers`);
+    g.addEventListener('pointerenter', () => highlight(node.label));
+    g.addEventListener('pointerleave', () => highlight(null));
+    g.addEventListener('focus', () => highlight(node.label));
+    g.addEventListener('blur', () => highlight(null));
+    g.addEventListener('click', () => highlight(node.label));
     const c = document.createElementNS(NS, 'circle');
     c.setAttribute('cx', String(node.at[0]));
     c.setAttribute('cy', String(node.at[1]));
@@ -254,7 +322,9 @@ export function cycleDiagram(): SVGSVGElement {
     t.setAttribute('class', 'al-node-label');
     t.setAttribute('fill', TEXT_COLOURS[node.colour] ?? node.colour);
     t.textContent = node.label;
-    svg.append(c, t);
+    g.append(c, t);
+    svg.append(g);
   }
-  return svg;
+  wrap.append(svg, status);
+  return wrap;
 }

@@ -8,7 +8,13 @@
 import { formatPlain } from '../../equations';
 import { vec3 } from '../../math';
 import type { Vec3 } from '../../math';
-import { createButton, createSlider, uniqueId, type Slider } from '../../ui/controls';
+import {
+  createButton,
+  createSlider,
+  createStepper,
+  uniqueId,
+  type Slider,
+} from '../../ui/controls';
 import { COLORS } from './scene';
 import {
   AXIS_PRESETS,
@@ -129,20 +135,12 @@ export function createProofControls(
   const note = document.createElement('p');
   note.className = 'rp-note';
   note.setAttribute('role', 'status');
-  const stepRow = document.createElement('div');
-  stepRow.className = 'rp-steps';
-  const stepBy = (delta: number): void => {
+  const stepper = createStepper((delta) => {
     const state = get();
     const step = Math.min(STEP_COUNTS[state.case], Math.max(1, state.step + delta));
     if (step !== state.step) set({ ...state, step });
-  };
-  const stepClass = 'control-button rp-step-button';
-  const prevStep = createButton('← Previous step', () => stepBy(-1), stepClass);
-  const nextStep = createButton('Next step →', () => stepBy(1), stepClass);
-  const stepCount = document.createElement('span');
-  stepCount.className = 'rp-step-count';
-  stepCount.setAttribute('aria-live', 'polite');
-  stepRow.append(prevStep, stepCount, nextStep);
+  });
+  const stepRow = stepper.element;
   const stepHost = document.createElement('div');
   stepHost.className = 'rp-step-panel';
   casePanel.append(note, stepRow, stepHost);
@@ -335,10 +333,7 @@ export function createProofControls(
       stepHost.style.minHeight = '';
     }
     const steps = STEP_COUNTS[state.case];
-    stepCount.textContent = `Line ${state.step} of ${steps}`;
-    // aria-disabled, not disabled: a disabled button drops the keyboard focus on the last step.
-    prevStep.setAttribute('aria-disabled', String(state.step <= 1));
-    nextStep.setAttribute('aria-disabled', String(state.step >= steps));
+    stepper.set(state.step, steps, 'Line');
     negate.setAttribute('aria-pressed', String(state.neg));
     nonPure.setAttribute('aria-pressed', String(state.nonPure));
     sSlider.element.hidden = !state.nonPure;

@@ -76,6 +76,7 @@ describe('algebra panels', () => {
     for (let n = 0; n < 40; n++) {
       const c = () => Math.round((Math.random() * 10 - 5) * 10) / 10;
       states.push({
+        ...DEFAULT_STATE,
         q: quat(c(), c(), c(), c()),
         r: quat(c(), c(), c(), c()),
         s: quat(c(), c(), c(), c()),
