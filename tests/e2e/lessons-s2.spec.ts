@@ -71,6 +71,45 @@ test.describe('cross-product lesson', () => {
     await expect(eq3.locator('.eqp-check')).toContainText('✓ holds');
   });
 
+  test('dragging the tip of q moves q in the figure, its sliders, Eq 3 and the URL; a drag elsewhere turns the view', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product');
+    const handle = page.locator('.lesson-figure .drag-handle-q');
+    await expect(handle).toBeVisible();
+    const eq3 = panel(page, 'eq3').locator('.eqp-math .katex-html');
+    const before = await eq3.textContent();
+    const x1 = page.locator('input[name="q-x"]');
+    const startX1 = await x1.inputValue();
+    // The default state writes no settings into the link.
+    expect(await page.evaluate(() => location.hash)).not.toContain('q=');
+    const box = (await handle.boundingBox())!;
+    const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    for (let i = 1; i <= 6; i++) await page.mouse.move(cx - 10 * i, cy + 8 * i);
+    // Mid-drag: the handle follows the pointer.
+    const mid = (await handle.boundingBox())!;
+    expect(
+      Math.hypot(mid.x + mid.width / 2 - (cx - 60), mid.y + mid.height / 2 - (cy + 48)),
+    ).toBeLessThan(24);
+    await page.mouse.up();
+    await expect(eq3).not.toHaveText(before ?? '');
+    await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/q=-?\d/);
+    expect(await x1.inputValue()).not.toBe(startX1);
+    await expect(panel(page, 'eq3').locator('.eqp-check')).toContainText('✓ holds');
+    // Away from the handles, a drag turns the view and leaves q and r alone.
+    const dragged = await settledHash(page);
+    const canvas = (await page.locator('.lesson-figure canvas').boundingBox())!;
+    const drawn = await frames(page);
+    await page.mouse.move(canvas.x + 30, canvas.y + canvas.height - 30);
+    await page.mouse.down();
+    await page.mouse.move(canvas.x + 90, canvas.y + canvas.height - 40, { steps: 5 });
+    await page.mouse.up();
+    await expect.poll(() => frames(page)).toBeGreaterThan(drawn);
+    expect(await settledHash(page)).toBe(dragged);
+  });
+
   test('parallel vectors give a clear note and a zero cross product, never NaN', async ({
     page,
   }) => {
@@ -80,7 +119,8 @@ test.describe('cross-product lesson', () => {
     await expect(page.locator('.cp-note')).toContainText('q × r = 0');
     await expect(page.locator('.cp-readout')).toContainText('0 i + 0 j + 0 k');
     await expect(page.locator('body')).not.toContainText('NaN');
-    for (const id of ['eq1-product', 'eq2', 'eq3', 'geometric', 'eq4'])
+    await expect(page.locator('.cp-note')).toContainText('parallel (φ = 0°)');
+    for (const id of ['eq1-product', 'eq2', 'eq3', 'geometric', 'eq4', 'general'])
       await expect(panel(page, id).locator('.eqp-check')).toContainText('✓ holds');
   });
 
@@ -91,6 +131,9 @@ test.describe('cross-product lesson', () => {
     await expect(panel(page, 'eq2').locator('.eqp-check')).toContainText('✗ fails');
     await expect(panel(page, 'eq4').locator('.eqp-check')).toContainText('✗ fails');
     await expect(panel(page, 'eq4').locator('.eqp-notes')).toContainText('pure quaternions only');
+    // The general product, with its scalar parts, still matches the Hamilton product.
+    await expect(panel(page, 'general').locator('.eqp-check')).toContainText('✓ holds');
+    await expect(panel(page, 'general').locator('.eqp-notes')).toContainText('gains a₁a₂');
   });
 });
 
@@ -392,6 +435,112 @@ test.describe('algebra lesson', () => {
     await page.keyboard.press('Control+End');
     await expect(page.locator('.al-cell[data-cell="kk"]')).toBeFocused();
     expect(await scrolled()).toBe(before);
+  });
+
+  test('Next step walks through ij = k and then ji = −k, each line checked, with the step in the URL', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra');
+    const walk = page.locator('.lesson-text .al-walk');
+    const next = walk.getByRole('button', { name: 'Next step →' });
+    const previous = walk.getByRole('button', { name: '← Previous step' });
+    const shown = walk.locator('.al-line:not(.is-hidden)');
+    await expect(walk.locator('.al-walk-title')).toHaveText('Derivation 1 of 2: ij = k');
+    await expect(shown).toHaveCount(1);
+    await expect(previous).toHaveAttribute('aria-disabled', 'true');
+    // By keyboard: the button keeps the focus from one step to the next.
+    await next.focus();
+    await page.keyboard.press('Enter');
+    await page.keyboard.press('Enter');
+    await expect(shown).toHaveCount(3);
+    await expect(walk.locator('.al-line.is-current')).toContainText('associative');
+    await expect(next).toBeFocused();
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('step=3');
+    for (const line of await shown.all())
+      await expect(line.locator('.al-line-check')).toContainText('✓ holds');
+    await page.keyboard.press('Enter');
+    await page.keyboard.press('Enter');
+    await page.keyboard.press('Enter');
+    await expect(walk.locator('.al-walk-title')).toHaveText('Derivation 2 of 2: ji = −k');
+    await expect(walk.locator('.stepper-count')).toHaveText('Step 6 of 10');
+    await previous.click();
+    await expect(walk.locator('.al-walk-title')).toHaveText('Derivation 1 of 2: ij = k');
+    await expect(shown).toHaveCount(5);
+    await expect(shown.last()).toContainText('So ij = k');
+  });
+
+  test('a link to the walk’s last step opens ji = −k in full; a step past the end gets a notice', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra', { query: 'step=10' });
+    const walk = page.locator('.lesson-text .al-walk');
+    await expect(walk.locator('.al-line:not(.is-hidden)')).toHaveCount(5);
+    await expect(walk.getByRole('button', { name: 'Next step →' })).toHaveAttribute(
+      'aria-disabled',
+      'true',
+    );
+    await openLesson(page, 'algebra', { query: 'step=40' });
+    await expect(page.locator('.notice-url')).toContainText('step');
+    await expect(page.locator('.lesson-text .al-walk .stepper-count')).toHaveText('Step 1 of 10');
+  });
+
+  test('picking a Table 1 entry derives it from Eq 1 and draws its factors and product in the figure', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra');
+    const canvas = page.locator('.lesson-figure canvas');
+    await page.locator('.al-cell[data-cell="ji"]').click();
+    const table = panel(page, 'table1');
+    await expect(table.locator('.eqp-notes')).toContainText('row j, column i is j·i = −k');
+    await expect(table.locator('.eqp-math .katex-html')).toContainText('multiply on the left by');
+    await expect(table.locator('.eqp-check')).toContainText('✓ holds');
+    await expect(canvas).toHaveAttribute('aria-label', /j and i and their product ji = −k/);
+    await expect(page.locator('.lesson-figure .al-cell-label.is-product')).toHaveText('ji = −k');
+    await expect(page.locator('.lesson-figure .al-sbox')).toBeHidden();
+    // The worked product fits its panel at 1280 px: no sideways scrolling.
+    const math = table.locator('.eqp-math');
+    await expect
+      .poll(() => math.evaluate((e) => e.scrollWidth - e.clientWidth))
+      .toBeLessThanOrEqual(0);
+    // The same unit twice: no vector part, said so.
+    await page.locator('.al-cell[data-cell="jj"]').click();
+    await expect(page.locator('.lesson-figure .al-cell-label.is-product')).toHaveText(
+      'jj = −1: no vector part',
+    );
+    // Any change to q brings q and r back, with their scalar parts.
+    await page.getByLabel('q', { exact: true }).fill('1 + 2i');
+    await expect(canvas).toHaveAttribute('aria-label', /The vector parts of q/);
+    await expect(page.locator('.lesson-figure .al-sbox')).toBeVisible();
+    await expect(page.locator('.lesson-figure .al-sbox')).toContainText('1.00');
+  });
+
+  test('focusing an element of Q8 highlights its cycle and spells out its powers', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra');
+    const node = page.locator('.al-cycle g[data-element="−j"]');
+    await node.focus();
+    await expect(page.locator('.al-cycle-status')).toHaveText(
+      'Powers of −j: −j, (−j)² = −1, (−j)³ = j, (−j)⁴ = 1. −j has order 4: it generates the cycle 1 → −j → −1 → j → 1.',
+    );
+    await expect(page.locator('.al-cycle path[data-cycle="j"].is-on')).toHaveCount(4);
+    await expect(page.locator('.al-cycle path.is-on:not([data-cycle="j"])')).toHaveCount(0);
+    await page.keyboard.press('Tab');
+    await expect(page.locator('.al-cycle-status')).toContainText('Powers of');
+    await expect(page.locator('.al-cycle-status')).not.toContainText('−j:');
+  });
+
+  test('the calculator shows S q, V q, q + r, q* and q⁻¹, and says q = 0 has no inverse', async ({
+    page,
+  }) => {
+    await openLesson(page, 'algebra');
+    const readout = page.locator('.al-readout');
+    await expect(readout).toContainText('2i + 3j + 4k');
+    await expect(readout).toContainText('−1 + 5i + 2j + 8k');
+    await expect(readout).toContainText('1 − 2i − 3j − 4k');
+    await page.getByLabel('q', { exact: true }).fill('0');
+    await expect(readout).toContainText('none: q = 0 has no inverse');
+    await expect(page.locator('body')).not.toContainText('NaN');
   });
 
   test('the E4 deep link shows a pair that commutes, and the preset finds another', async ({

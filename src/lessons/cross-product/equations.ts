@@ -142,6 +142,39 @@ export function eq4View(s: CrossState): EquationView {
   return eq4(quatQ(s), quatR(s));
 }
 
+/**
+ * The product of two quaternions with scalar parts (the text after Eq 4):
+ * `qr = (a₁a₂ − v₁·v₂) + (a₁v₂ + a₂v₁ + v₁ × v₂)`, each term computed on its own (dot, cross,
+ * scaling), checked against the math module's Hamilton product of the whole quaternions (`mul`
+ * lets a test supply a wrong one).
+ */
+export function generalProduct(
+  s: CrossState,
+  mul: (p: Quat, q: Quat) => Quat = multiply,
+): EquationView {
+  const { q: v1, r: v2, a1, a2 } = s;
+  const scalar = a1 * a2 - dot3(v1, v2);
+  const a1v2 = scale(pure(v2), a1);
+  const a2v1 = scale(pure(v1), a2);
+  const vxv = pure(cross(v1, v2));
+  const formula = add(quat(scalar, 0, 0, 0), add(add(a1v2, a2v1), vxv));
+  const product = mul(quatQ(s), quatR(s));
+  const vec = (x: Quat): Vec3 => ({ x: x.x, y: x.y, z: x.z });
+  return {
+    id: 'general',
+    label: '§2.2',
+    title: 'The product with scalar parts',
+    symbolic: String.raw`\mathbf{q}\mathbf{r} = (a_1a_2 - \mathbf{v}_1\cdot\mathbf{v}_2) + (a_1\mathbf{v}_2 + a_2\mathbf{v}_1 + \mathbf{v}_1	imes\mathbf{v}_2)`,
+    substituted: String.raw`egin{aligned} a_1a_2 - \mathbf{v}_1\cdot\mathbf{v}_2 &= ${factor(a1)} \cdot ${factor(a2)} - ${factor(dot3(v1, v2))} = ${num(scalar)} \ a_1\mathbf{v}_2 &= ${pureTex(vec(a1v2))} \ a_2\mathbf{v}_1 &= ${pureTex(vec(a2v1))} \ \mathbf{v}_1	imes\mathbf{v}_2 &= ${pureTex(vec(vxv))} \ 	ext{sum} &= ${quatTex(formula)} \ 	ext{Hamilton product} &= ${quatTex(product)} \end{aligned}`,
+    check: checkResidual(quatDistance(formula, product), quatScale(formula, product)),
+    notes: [
+      s.a1 === 0 && s.a2 === 0
+        ? 'With no scalar parts this is Eq 4: a₁a₂, a₁v₂ and a₂v₁ are all 0. Open “add scalar parts” below the figure to see them.'
+        : 'With scalar parts, the product gains a₁a₂ in its scalar part and a₁v₂ + a₂v₁ in its vector part: Eq 2, 3 and 4 miss them.',
+    ],
+  };
+}
+
 /** Every panel in the paper's order (the embed view shows Eq 3 and Eq 4 only). */
 export const panels = (s: CrossState): EquationView[] => [
   expandedProduct(s),
@@ -149,4 +182,5 @@ export const panels = (s: CrossState): EquationView[] => [
   eq3View(s),
   geometricForms(s),
   eq4View(s),
+  generalProduct(s),
 ];

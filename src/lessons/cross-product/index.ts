@@ -8,6 +8,7 @@
  * {@link CrossState} to the scene, the controls (./controls), the readout (./readout) and the text.
  */
 import { eq3, eq4 } from '../../equations';
+import { vec3 } from '../../math';
 import { mountEquationPanels, type EquationPanels } from '../../ui/equation-panel';
 import { mountLessonText } from '../../ui/lesson-text';
 import type { LessonContext, MountedLesson } from '../types';
@@ -15,7 +16,7 @@ import { createCrossControls } from './controls';
 import { parts } from './parts';
 import { createReadout } from './readout';
 import { createCrossScene } from './scene';
-import { quatQ, quatR, schema, type CrossState } from './state';
+import { COMPONENT_MAX, COMPONENT_MIN, quatQ, quatR, schema, type CrossState } from './state';
 import './cross-product.css';
 
 /** The key panels an embedded view shows beside the readout, with no reading column. */
@@ -26,7 +27,15 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   let state: CrossState = url.read(schema);
 
   stage.setView([3.6, 2.7, 2.3], [0.2, 0.2, 0.35]);
-  const scene = createCrossScene(stage);
+  // A dragged tip lands on the sliders' grid (steps of 0.1, within their range), so the figure,
+  // the sliders, the panels and the link agree on every number.
+  const onSlider = (x: number): number =>
+    Math.min(COMPONENT_MAX, Math.max(COMPONENT_MIN, Math.round(x * 10) / 10));
+  const scene = createCrossScene(stage, (which, v) => {
+    const next = vec3(onSlider(v.x), onSlider(v.y), onSlider(v.z));
+    const now = state[which];
+    if (next.x !== now.x || next.y !== now.y || next.z !== now.z) set({ ...state, [which]: next });
+  });
 
   // The reading column is lesson.md; its panels follow the same state as the figure.
   const text = mountLessonText(slots.text, parts, state, { url });

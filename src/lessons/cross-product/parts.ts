@@ -1,7 +1,14 @@
-/** What `lesson.md` may name (see src/equations/lesson-text.ts): §2.2's five panel groups. */
+/** What `lesson.md` may name (see src/equations/lesson-text.ts): §2.2's six panel groups. */
 import type { LessonParts } from '../../equations';
 import { defaultsOf } from '../../ui/url-state';
-import { eq2View, eq3View, eq4View, expandedProduct, geometricForms } from './equations';
+import {
+  eq2View,
+  eq3View,
+  eq4View,
+  expandedProduct,
+  generalProduct,
+  geometricForms,
+} from './equations';
 import { schema, type CrossState } from './state';
 
 export const parts: LessonParts<CrossState> = {
@@ -12,6 +19,7 @@ export const parts: LessonParts<CrossState> = {
     eq3: (s) => [eq3View(s)],
     geometric: (s) => [geometricForms(s)],
     eq4: (s) => [eq4View(s)],
+    general: (s) => [generalProduct(s)],
   },
   live: {},
   controls: [],

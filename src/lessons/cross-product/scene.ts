@@ -9,8 +9,11 @@ import { cross, length } from '../../math';
 import type { Vec3 } from '../../math';
 import { createArrow } from '../../render/arrow';
 import { AXIS_LABEL_POSITIONS, createLabel } from '../../render/axes';
+import { createDragHandle, type DragPhase } from '../../render/drag';
 import type { Stage } from '../../render/stage';
 import { geometry, type CrossState } from './state';
+
+const UP = new THREE.Vector3(0, 1, 0);
 
 export const COLORS = { q: '#E69F00', r: '#0072B2', cross: '#009E73', plane: '#56B4E9' } as const;
 
@@ -28,16 +31,26 @@ export interface CrossScene {
   dispose(): void;
 }
 
+/** A tip dragged in the figure: the vector's new numbers (the lesson rounds them to its sliders). */
+export type TipDrag = (which: 'q' | 'r', value: Vec3, phase: DragPhase) => void;
+
 interface Arc {
   readonly mesh: THREE.Mesh;
   set(from: Vec3, to: Vec3, radius: number): boolean;
   dispose(): void;
 }
 
-/** A thin arc from direction `from` towards `to` (in their plane), radius in world units. */
+/**
+ * A thin arc from direction `from` towards `to` (in their plane), radius in world units, with a
+ * head at `to`: the right hand's fingers curling from q to r, its thumb along q × r.
+ */
 function createArc(color: THREE.ColorRepresentation): Arc {
   const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
   const mesh = new THREE.Mesh(new THREE.BufferGeometry(), material);
+  const headGeometry = new THREE.ConeGeometry(0.045, 0.13, 16);
+  const head = new THREE.Mesh(headGeometry, material);
+  mesh.add(head);
+  const tangent = new THREE.Vector3();
   const e1 = new THREE.Vector3();
   const e2 = new THREE.Vector3();
   const n = new THREE.Vector3();
@@ -62,18 +75,25 @@ function createArc(color: THREE.ColorRepresentation): Arc {
         mesh.geometry.dispose();
         mesh.geometry = new THREE.TorusGeometry(radius, 0.012, 8, 48, angle);
         key = nextKey;
+        // The head sits at the arc's end, along its tangent, its base where the arc stops.
+        tangent.set(-Math.sin(angle), Math.cos(angle), 0);
+        head.quaternion.setFromUnitVectors(UP, tangent);
+        head.position
+          .set(radius * Math.cos(angle), radius * Math.sin(angle), 0)
+          .addScaledVector(tangent, -0.04);
       }
       return true;
     },
     dispose() {
       mesh.removeFromParent();
+      headGeometry.dispose();
       mesh.geometry.dispose();
       material.dispose();
     },
   };
 }
 
-export function createCrossScene(stage: Stage): CrossScene {
+export function createCrossScene(stage: Stage, onDrag?: TipDrag): CrossScene {
   const group = new THREE.Group();
   group.name = 'cross-product';
   stage.scene.add(group);
@@ -132,9 +152,26 @@ export function createCrossScene(stage: Stage): CrossScene {
   const c = new THREE.Vector3();
   const mid = new THREE.Vector3();
 
+  // While a tip is dragged the scale holds still: rescaling under the pointer would move the
+  // tip away from it as the vector grows.
+  let k = 1;
+  let held: number | null = null;
+  const handle = (which: 'q' | 'r') =>
+    createDragHandle(stage, group, {
+      name: which,
+      color: COLORS[which],
+      onDrag(point, phase) {
+        if (phase === 'start') held = k;
+        const scale = held ?? k;
+        if (phase === 'end') held = null;
+        onDrag?.(which, { x: point.x / scale, y: point.y / scale, z: point.z / scale }, phase);
+      },
+    });
+  const handles = onDrag ? { q: handle('q'), r: handle('r') } : null;
+
   return {
     update(state) {
-      const k = sceneScale(state);
+      k = held ?? sceneScale(state);
       q.set(state.q.x, state.q.y, state.q.z).multiplyScalar(k);
       r.set(state.r.x, state.r.y, state.r.z).multiplyScalar(k);
       const cv = cross(state.q, state.r);
@@ -148,6 +185,9 @@ export function createCrossScene(stage: Stage): CrossScene {
       cArrow.object.visible = g.kind === 'general';
       tip(qLabel, q);
       tip(rLabel, r);
+      // A zero vector keeps its handle, at the origin: it can be dragged out again.
+      handles?.q.place(q);
+      handles?.r.place(r);
       tip(cLabel, c, 0.3);
       cLabel.visible = g.kind === 'general';
 
@@ -184,6 +224,8 @@ export function createCrossScene(stage: Stage): CrossScene {
       stage.requestRender();
     },
     dispose() {
+      handles?.q.dispose();
+      handles?.r.dispose();
       qArrow.dispose();
       rArrow.dispose();
       cArrow.dispose();

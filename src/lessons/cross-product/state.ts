@@ -82,8 +82,10 @@ export function degenerateNote(s: CrossState): string | null {
     return `${g.which} is the zero vector, so q × r = 0 and the angle φ is undefined. Move a slider of ${g.which} to give it a direction.`;
   }
   if (g.kind === 'parallel') {
-    const how = dot3(s.q, s.r) < 0 ? 'opposite' : 'parallel';
-    return `q and r are ${how} (φ = ${g.phi === 0 ? '0°' : '180°'}), so q × r = 0: there is no plane and no perpendicular u. The product qr is then the real number −q·r.`;
+    // From the direction found, not from φ: a same-direction pair whose cross product is a
+    // rounding-level non-zero has φ ≈ 1e-8, not exactly 0.
+    const opposite = dot3(s.q, s.r) < 0;
+    return `q and r are ${opposite ? 'opposite' : 'parallel'} (φ = ${opposite ? '180°' : '0°'}), so q × r = 0: there is no plane and no perpendicular u. The product qr is then the real number −q·r.`;
   }
   return null;
 }
@@ -110,6 +112,7 @@ export const PRESETS: readonly Preset[] = [
   {
     id: 'parallel',
     label: 'Parallel',
-    state: { q: vec3(1, 0.5, 0.5), r: vec3(2, 1, 1), a1: 0, a2: 0 },
+    // Across the default view, not along it: r = 2q, both seen side on.
+    state: { q: vec3(1, -1, 0.5), r: vec3(2, -2, 1), a1: 0, a2: 0 },
   },
 ];

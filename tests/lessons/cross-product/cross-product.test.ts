@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { cross, dot3, vec3 } from '../../../src/math';
+import { cross, dot3, multiply, vec3, type Quat } from '../../../src/math';
 import { readParams, writeParams } from '../../../src/ui/url-state';
 import {
   DEFAULT_STATE,
@@ -14,6 +14,7 @@ import {
   eq2View,
   eq3View,
   eq4View,
+  generalProduct,
   geometricForms,
   panels,
 } from '../../../src/lessons/cross-product/equations';
@@ -149,6 +150,48 @@ describe('cross-product panels', () => {
     expect(view.check.status).toBe('undefined');
     expect(view.substituted).toContain('undefined');
     expect(view.substituted).not.toMatch(/NaN/);
+  });
+});
+
+describe('cross-product degenerate pairs and presets', () => {
+  it('calls a same-direction pair parallel at φ = 0°, even when its cross product is rounding noise', () => {
+    const s = pureState([0.1, 0.2, 0.3], [0.3, 0.6, 0.9]);
+    expect(geometry(s).kind).toBe('parallel');
+    expect(degenerateNote(s)).toContain('parallel (φ = 0°)');
+    expect(degenerateNote(pureState([0.1, 0.2, 0.3], [-0.3, -0.6, -0.9]))).toContain(
+      'opposite (φ = 180°)',
+    );
+  });
+
+  it('shows the Parallel preset across the default view, not along it', () => {
+    const preset = PRESETS.find((p) => p.id === 'parallel')!.state;
+    expect(geometry(preset).kind).toBe('parallel');
+    // The default camera looks from (3.6, 2.7, 2.3) towards (0.2, 0.2, 0.35).
+    const view = vec3(3.4, 2.5, 1.95);
+    const fromView = (v: typeof preset.q) =>
+      (Math.acos(Math.abs(dot3(v, view)) / Math.hypot(v.x, v.y, v.z) / Math.hypot(3.4, 2.5, 1.95)) *
+        180) /
+      Math.PI;
+    expect(fromView(preset.q)).toBeGreaterThan(45);
+  });
+});
+
+describe('the general product', () => {
+  it('matches the Hamilton product with scalar parts, where Eq 4 fails', () => {
+    for (let i = 0; i < 50; i++) {
+      const c = () => Math.round((Math.random() * 12 - 6) * 10) / 10;
+      const s = { ...pureState([c(), c(), c()], [c(), c(), c()]), a1: c() || 1, a2: c() || 2 };
+      expect(generalProduct(s).check.status).toBe('holds');
+      expect(eq4View(s).check.status).toBe('fails');
+    }
+    expect(generalProduct(DEFAULT_STATE).notes?.[0]).toContain('this is Eq 4');
+  });
+
+  it('fails against a product that drops the scalar parts, as Eq 4 does', () => {
+    const s = { ...DEFAULT_STATE, a1: 1.5, a2: -0.5 };
+    const pureOnly = (p: Quat, q: Quat) => multiply({ ...p, w: 0 }, { ...q, w: 0 });
+    expect(generalProduct(s, pureOnly).check.status).toBe('fails');
+    expect(generalProduct({ ...s, a1: 0, a2: 0 }, pureOnly).check.status).toBe('holds');
   });
 });
 
