@@ -110,6 +110,33 @@ test.describe('cross-product lesson', () => {
     expect(await settledHash(page)).toBe(dragged);
   });
 
+  test('r set by length 2 and 30° from q lands there exactly; a zero q disables the angles with a message', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product');
+    await page.getByText('Set r by its length and its angle from q').click();
+    const field = (name: string) =>
+      page.locator(`.control-slider:has(input[name="${name}"]) input.control-number`);
+    await field('r-length').fill('2');
+    await field('r-length').press('Enter');
+    await field('r-phi').fill('30');
+    await field('r-phi').press('Enter');
+    const geometric = panel(page, 'geometric').locator('.eqp-math .katex-html');
+    // Aligned columns: the right sides read φ = 30.0°, then |q||r| cos φ with |r| = 2.00.
+    await expect(geometric).toContainText('=30.0∘=0.524 rad');
+    await expect(geometric).toContainText('⋅2.00⋅0.866');
+    await expect(panel(page, 'geometric').locator('.eqp-check')).toContainText('✓ holds');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('r=');
+    await page.getByRole('button', { name: 'General' }).click();
+    for (const axis of ['x', 'y', 'z']) {
+      await field(`q-${axis}`).fill('0');
+      await field(`q-${axis}`).press('Enter');
+    }
+    await expect(page.locator('.cp-polar .cp-help')).toContainText('q is zero');
+    await expect(page.locator('input[name="r-phi"]')).toBeDisabled();
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+
   test('parallel vectors give a clear note and a zero cross product, never NaN', async ({
     page,
   }) => {

@@ -130,6 +130,42 @@ for (const [index, lesson] of LESSONS.entries()) {
       await expect.poll(focusedInControls).toBe(true);
     });
 
+    test('Tab alone reaches every control of the lesson, in the text and beside the figure', async ({
+      page,
+    }) => {
+      await openLesson(page, lesson.id);
+      await page.locator('body').focus();
+      // Mark each element as focus reaches it, until focus leaves the page's end (or 600 stops).
+      for (let i = 0; i < 600; i += 1) {
+        await page.keyboard.press('Tab');
+        const done = await page.evaluate(() => {
+          const el = document.activeElement as HTMLElement | null;
+          if (!el || el === document.body) return true;
+          if (el.dataset.tabbed) return el.closest('footer') !== null;
+          el.dataset.tabbed = '1';
+          return false;
+        });
+        if (done) break;
+      }
+      const missed = await page.evaluate(() =>
+        [
+          ...document.querySelectorAll<HTMLElement>(
+            'article :is(button, input, select, textarea, summary, a[href], [tabindex="0"])',
+          ),
+        ]
+          .filter(
+            (el) =>
+              el.tabIndex >= 0 &&
+              !(el as HTMLButtonElement).disabled &&
+              el.checkVisibility({ visibilityProperty: true }) &&
+              !el.closest('[inert], [aria-hidden="true"]') &&
+              !el.dataset.tabbed,
+          )
+          .map((el) => el.outerHTML.slice(0, 120)),
+      );
+      expect(missed, 'controls that Tab never reached').toEqual([]);
+    });
+
     test('every control is reachable with the keyboard and a slider moves with the arrow keys', async ({
       page,
     }) => {

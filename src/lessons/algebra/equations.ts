@@ -56,14 +56,16 @@ export function additionView(
 ): EquationView {
   const { q, r } = s;
   const sum = plus(q, r);
-  const lhs = norm(sum) ** 2;
-  const rhs = norm(q) ** 2 + norm(r) ** 2 + 2 * multiply(q, conjugate(r)).w;
+  // |q + r| rather than its square: a square reaches 100 and prints without its decimal point,
+  // which would change the equation's shape (and render it afresh) on every step of a drag.
+  const lhs = norm(sum);
+  const rhs = Math.sqrt(Math.max(0, norm(q) ** 2 + norm(r) ** 2 + 2 * multiply(q, conjugate(r)).w));
   return {
     id: 'addition',
     label: '§2.1',
     title: 'Addition, coefficient by coefficient',
     symbolic: T`(a_1 + b_1\mathbf{i} + c_1\mathbf{j} + d_1\mathbf{k}) + (a_2 + b_2\mathbf{i} + c_2\mathbf{j} + d_2\mathbf{k}) = (a_1 + a_2) + (b_1 + b_2)\mathbf{i} + (c_1 + c_2)\mathbf{j} + (d_1 + d_2)\mathbf{k}`,
-    substituted: T`\begin{aligned} \mathbf{q} + \mathbf{r} &= ${quatParen(q)} + ${quatParen(r)} \\ &= ${quatTex(sum)} \\ |\mathbf{q} + \mathbf{r}|^2 &= ${num(lhs)} = |\mathbf{q}|^2 + |\mathbf{r}|^2 + 2\,S(\mathbf{q}\mathbf{r}^*) \end{aligned}`,
+    substituted: T`\begin{aligned} \mathbf{q} + \mathbf{r} &= ${quatParen(q)} + ${quatParen(r)} \\ &= ${quatTex(sum)} \\ |\mathbf{q} + \mathbf{r}| &= ${num(lhs)} = \bigl(|\mathbf{q}|^2 + |\mathbf{r}|^2 + 2\,S(\mathbf{q}\mathbf{r}^*)\bigr)^{1/2} \end{aligned}`,
     check: checkResidual(Math.abs(lhs - rhs), Math.max(1, rhs, lhs)),
     notes: [
       'The check adds nothing twice: |q + r|² must equal |q|² + |r|² + 2 S(q r*), which uses the absolute values and a product instead.',

@@ -1,9 +1,9 @@
 /**
  * The cross-product lesson's controls under the figure: the presets, a fieldset of three sliders
- * for each of q and r, the note for a degenerate pair, and the scalar parts that leave the pure
- * quaternions. They show a {@link CrossState} and hand every change to `set`.
+ * for each of q and r, r by its length and its angle from q, the note for a degenerate pair, and
+ * the scalar parts that leave the pure quaternions. They show a {@link CrossState} and hand every change to `set`.
  */
-import { vec3 } from '../../math';
+import { length, vec3 } from '../../math';
 import { createSlider, type Slider } from '../../ui/controls';
 import { COLORS } from './scene';
 import {
@@ -11,8 +11,11 @@ import {
   COMPONENT_MIN,
   PRESETS,
   degenerateNote,
+  fromPolar,
   isPure,
+  polarOf,
   type CrossState,
+  type PolarR,
 } from './state';
 
 const SUB = ['₁', '₂'] as const;
@@ -100,6 +103,71 @@ export function createCrossControls(
   vectors.className = 'cp-vectors';
   vectors.append(vectorFieldset('q', 0), vectorFieldset('r', 1));
 
+  // r by length and angle from q, so that "length 2, 30° from q" can be set exactly. The values
+  // the student set are kept while they drag, not read back from r: r is rounded to the link's
+  // decimals, and reading φ back from it would move the thumb under the pointer.
+  const polarBox = document.createElement('details');
+  polarBox.className = 'cp-polar';
+  const polarSummary = document.createElement('summary');
+  polarSummary.textContent = 'Set r by its length and its angle from q';
+  const polarHelp = document.createElement('p');
+  polarHelp.className = 'cp-help';
+  const polarHint =
+    'φ is the angle between q and r; the turn is about q, starting from the side towards k.';
+  polarHelp.textContent = polarHint;
+  let polar: PolarR = polarOf(initial) ?? { length: 1, phi: 90, psi: 0 };
+  let fromPolarSliders = false;
+  let polarDisabled = false;
+  const setPolar = (change: Partial<PolarR>): void => {
+    const state = current();
+    const next = { ...polar, ...change };
+    const r = fromPolar(state.q, next);
+    if (!r) return;
+    polar = next;
+    fromPolarSliders = true;
+    try {
+      set({ ...state, r });
+    } finally {
+      fromPolarSliders = false;
+    }
+  };
+  const polarSliders = {
+    length: createSlider({
+      label: 'Length |r|',
+      min: 0,
+      max: COMPONENT_MAX,
+      step: 0.1,
+      value: Math.min(COMPONENT_MAX, polar.length),
+      name: 'r-length',
+      onInput: (length) => setPolar({ length }),
+    }),
+    phi: createSlider({
+      label: 'Angle φ from q',
+      min: 0,
+      max: 180,
+      step: 1,
+      value: polar.phi,
+      name: 'r-phi',
+      format: (v) => `${v.toFixed(1)}°`,
+      onInput: (phi) => setPolar({ phi }),
+    }),
+    psi: createSlider({
+      label: 'Turn about q',
+      min: -180,
+      max: 180,
+      step: 1,
+      value: polar.psi,
+      name: 'r-psi',
+      format: (v) => `${v.toFixed(1)}°`,
+      onInput: (psi) => setPolar({ psi }),
+    }),
+  };
+  polarBox.append(
+    polarSummary,
+    polarHelp,
+    ...Object.values(polarSliders).map((slider) => slider.element),
+  );
+
   const note = document.createElement('p');
   note.className = 'cp-note';
   note.setAttribute('role', 'status');
@@ -126,7 +194,7 @@ export function createCrossControls(
   scalarBox.append(summary, scalarHelp, ...scalarSliders.map((s) => s.element));
   if (!isPure(initial)) scalarBox.open = true;
 
-  controls.append(presetRow, vectors, note, scalarBox);
+  controls.append(presetRow, vectors, note, polarBox, scalarBox);
 
   return {
     element: controls,
@@ -134,8 +202,28 @@ export function createCrossControls(
       for (const { key, axis, slider } of sliders) slider.set(snap(state[key][axis]));
       scalarSliders[0]!.set(snap(state.a1));
       scalarSliders[1]!.set(snap(state.a2));
+      if (fromPolarSliders) return;
+      const read = polarOf(state);
+      if (read) {
+        // A zero r has no direction: keep the angles it had.
+        polar = read.length === 0 ? { ...polar, length: 0 } : read;
+        polarSliders.length.set(Math.round(Math.min(COMPONENT_MAX, polar.length) * 100) / 100);
+        polarSliders.phi.set(Math.round(polar.phi * 10) / 10);
+        polarSliders.psi.set(Math.round(polar.psi * 10) / 10);
+      }
     },
     show(state) {
+      // Angles from q need a q: say so at the sliders, which stay where they were.
+      const noQ = length(state.q) === 0;
+      if (noQ !== polarDisabled) {
+        polarDisabled = noQ;
+        for (const slider of Object.values(polarSliders))
+          for (const input of slider.element.querySelectorAll('input')) input.disabled = noQ;
+        polarHelp.textContent = noQ
+          ? 'q is zero, so there is no angle from q: give q a direction first.'
+          : polarHint;
+        polarHelp.classList.toggle('is-warning', noQ);
+      }
       const text = degenerateNote(state);
       note.textContent = text ?? '';
       note.hidden = text === null;

@@ -4,7 +4,7 @@
  * `x1 i + y1 j + z1 k` and `x2 i + y2 j + z2 k`) and optional scalar parts, which are 0 for the
  * paper's pure quaternions and let a student see Eq 2 and Eq 4 stop holding without them.
  */
-import { angleBetween, cross, dot3, length, quat, vec3 } from '../../math';
+import { angleBetween, cross, dot3, length, quat, scale3, sub3, vec3 } from '../../math';
 import type { Quat, Vec3 } from '../../math';
 import { numberParam, vec3Param } from '../../ui/url-state';
 
@@ -88,6 +88,60 @@ export function degenerateNote(s: CrossState): string | null {
     return `q and r are ${opposite ? 'opposite' : 'parallel'} (φ = ${opposite ? '180°' : '0°'}), so q × r = 0: there is no plane and no perpendicular u. The product qr is then the real number −q·r.`;
   }
   return null;
+}
+
+/** r by its length and its direction from q: the angle φ between them and a turn ψ about q. */
+export interface PolarR {
+  readonly length: number;
+  /** Degrees in [0, 180]: the angle between q and r. */
+  readonly phi: number;
+  /** Degrees in (−180, 180]: the turn about q, 0 towards k (towards j when q is along k). */
+  readonly psi: number;
+}
+
+/** The frame about q that φ and ψ are measured in: q̂, and e₁, e₂ across it. Null for q = 0. */
+function frameAbout(q: Vec3): { qh: Vec3; e1: Vec3; e2: Vec3 } | null {
+  const l = length(q);
+  if (l === 0) return null;
+  const qh = scale3(q, 1 / l);
+  // Towards k, as far as q allows; along k, towards j instead (k has no part across q there).
+  const up = Math.abs(qh.z) > 0.999 ? vec3(0, 1, 0) : vec3(0, 0, 1);
+  const across = sub3(up, scale3(qh, dot3(up, qh)));
+  const e1 = scale3(across, 1 / length(across));
+  return { qh, e1, e2: cross(qh, e1) };
+}
+
+/** r in polar form about q, or null when q = 0 (no direction to measure from). */
+export function polarOf(s: CrossState): PolarR | null {
+  const frame = frameAbout(s.q);
+  if (!frame) return null;
+  const len = length(s.r);
+  if (len === 0) return { length: 0, phi: 0, psi: 0 };
+  const along = dot3(s.r, frame.qh);
+  const a = dot3(s.r, frame.e1);
+  const b = dot3(s.r, frame.e2);
+  const deg = 180 / Math.PI;
+  return {
+    length: len,
+    phi: Math.atan2(Math.hypot(a, b), along) * deg,
+    psi: Math.hypot(a, b) < 1e-12 * len ? 0 : Math.atan2(b, a) * deg,
+  };
+}
+
+/**
+ * The r of a polar form about q, each component rounded to the link's 3 decimals, so that the
+ * state is exactly what a copied link reopens. Null when q = 0.
+ */
+export function fromPolar(q: Vec3, polar: PolarR): Vec3 | null {
+  const frame = frameAbout(q);
+  if (!frame) return null;
+  const rad = Math.PI / 180;
+  const [sp, cp] = [Math.sin(polar.phi * rad), Math.cos(polar.phi * rad)];
+  const [ss, cs] = [Math.sin(polar.psi * rad), Math.cos(polar.psi * rad)];
+  const round = (x: number): number => Math.round(x * 1000) / 1000 || 0;
+  const at = (i: 'x' | 'y' | 'z'): number =>
+    round(polar.length * (cp * frame.qh[i] + sp * (cs * frame.e1[i] + ss * frame.e2[i])));
+  return vec3(at('x'), at('y'), at('z'));
 }
 
 /** Presets, each a case the text talks about. */

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { multiply, quat } from '../../../src/math';
+import { prepareTex } from '../../../src/ui/panel-model';
 import { readParams } from '../../../src/ui/url-state';
 import {
   CELLS,
@@ -67,6 +68,20 @@ describe('algebra state', () => {
     expect(commutator(DEFAULT_STATE.q, DEFAULT_STATE.r).commute).toBe(false);
     const zero = PRESETS.find((p) => p.id === 'zero')!.apply(DEFAULT_STATE);
     expect(zero.q).toEqual(quat(0, 0, 0, 0));
+  });
+});
+
+describe('algebra panels while a slider is dragged', () => {
+  it('keep every panel’s shape as any coefficient of q sweeps its slider, so each step patches numbers', () => {
+    const shapes = (q: AlgebraState['q']) =>
+      panels(withQ(q)).map((v) => `${v.id}: ${prepareTex(v.substituted).shape}`);
+    const first = shapes(DEFAULT_STATE.q);
+    for (const key of ['w', 'x', 'y', 'z'] as const) {
+      for (let k = -50; k <= 50; k++) {
+        const q = { ...DEFAULT_STATE.q, [key]: k / 10 };
+        expect(shapes(q), `${key} = ${k / 10}`).toEqual(first);
+      }
+    }
   });
 });
 

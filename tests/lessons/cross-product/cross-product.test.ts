@@ -1,11 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { cross, dot3, multiply, vec3, type Quat } from '../../../src/math';
+import { angleBetween, cross, dot3, multiply, vec3, type Quat } from '../../../src/math';
 import { readParams, writeParams } from '../../../src/ui/url-state';
 import {
   DEFAULT_STATE,
   PRESETS,
   degenerateNote,
+  fromPolar,
   geometry,
+  polarOf,
   schema,
   type CrossState,
 } from '../../../src/lessons/cross-product/state';
@@ -173,6 +175,33 @@ describe('cross-product degenerate pairs and presets', () => {
         180) /
       Math.PI;
     expect(fromView(preset.q)).toBeGreaterThan(45);
+  });
+});
+
+describe('r by its length and its angle from q', () => {
+  it('sets “length 2, 30° from q” exactly, to the link’s decimals, for any q', () => {
+    for (const q of [vec3(1.4, 0.4, 0.2), vec3(0, 0, 2), vec3(0, 0, -1), vec3(-3, 1, 0)]) {
+      for (const psi of [-120, 0, 45, 180]) {
+        const r = fromPolar(q, { length: 2, phi: 30, psi })!;
+        expect(Math.hypot(r.x, r.y, r.z)).toBeCloseTo(2, 2);
+        expect((angleBetween(q, r) * 180) / Math.PI).toBeCloseTo(30, 1);
+        for (const c of [r.x, r.y, r.z]) expect(Math.round(c * 1000) / 1000).toBe(c);
+        const back = polarOf({ ...DEFAULT_STATE, q, r })!;
+        expect(back.phi).toBeCloseTo(30, 1);
+        expect(back.length).toBeCloseTo(2, 2);
+        // ψ = ±180 is one turn: compare on the circle.
+        expect(Math.cos(((back.psi - psi) * Math.PI) / 180)).toBeCloseTo(1, 4);
+      }
+    }
+  });
+
+  it('has no angle from a zero q, and a zero r has length 0 with no NaN', () => {
+    expect(polarOf({ ...DEFAULT_STATE, q: vec3(0, 0, 0) })).toBeNull();
+    expect(fromPolar(vec3(0, 0, 0), { length: 1, phi: 10, psi: 0 })).toBeNull();
+    expect(polarOf({ ...DEFAULT_STATE, r: vec3(0, 0, 0) })).toEqual({ length: 0, phi: 0, psi: 0 });
+    const along = polarOf({ ...DEFAULT_STATE, r: vec3(2.8, 0.8, 0.4) })!;
+    expect(along.phi).toBeCloseTo(0, 6);
+    expect(Number.isNaN(along.psi)).toBe(false);
   });
 });
 
