@@ -49,7 +49,11 @@ export const LESSON_PARAMS: Readonly<Record<LessonId, Readonly<Record<string, st
     cell: 'Table 1 entry, row then column: ki, kj, ij, …',
     step: 'how far the walk through ij = k and ji = −k has gone, 1 … 10',
   },
-  'cross-product': { q: 'vector x,y,z (pure quaternion q)', r: 'vector x,y,z (pure quaternion r)' },
+  'cross-product': {
+    q: 'vector x,y,z (pure quaternion q)',
+    r: 'vector x,y,z (pure quaternion r)',
+    flip: '1: the figure shows r × q and the curl from r to q',
+  },
   'rotation-proof': {
     theta: 'θ in degrees (r = cos θ + u sin θ)',
     u: 'axis x,y,z',

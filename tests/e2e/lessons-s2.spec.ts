@@ -110,6 +110,24 @@ test.describe('cross-product lesson', () => {
     expect(await settledHash(page)).toBe(dragged);
   });
 
+  test('“Show r × q” turns the curl and the arrow over, keeps the choice in the link, and leaves the panels on q × r', async ({
+    page,
+  }) => {
+    await openLesson(page, 'cross-product');
+    const canvas = page.locator('.lesson-figure canvas');
+    await expect(canvas).toHaveAttribute('aria-label', /curl from q to r.*q × r \(green\)/);
+    const flip = page.getByRole('button', { name: 'Show r × q, the other order' });
+    await flip.click();
+    await expect(flip).toHaveAttribute('aria-pressed', 'true');
+    await expect(canvas).toHaveAttribute('aria-label', /curl from r to q.*r × q \(green\)/);
+    await expect(page.locator('.lesson-figure .cp-label', { hasText: 'r × q' })).toHaveCount(1);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('flip=1');
+    await expect(panel(page, 'eq3').locator('.eqp-check')).toContainText('✓ holds');
+    // A preset changes the vectors, not the order.
+    await page.getByRole('button', { name: 'Perpendicular' }).click();
+    await expect(flip).toHaveAttribute('aria-pressed', 'true');
+  });
+
   test('r set by length 2 and 30° from q lands there exactly; a zero q disables the angles with a message', async ({
     page,
   }) => {

@@ -60,9 +60,19 @@ export function createCrossControls(
     b.className = 'control-toggle';
     b.textContent = preset.label;
     b.dataset.preset = preset.id;
-    b.addEventListener('click', () => set(preset.state));
+    // A preset sets the vectors; the figure keeps the order the student chose.
+    b.addEventListener('click', () => set({ ...preset.state, flip: current().flip }));
     presetRow.append(b);
     return { preset, button: b };
+  });
+
+  const flip = document.createElement('button');
+  flip.type = 'button';
+  flip.className = 'control-toggle cp-flip';
+  flip.textContent = 'Show r × q, the other order';
+  flip.addEventListener('click', () => {
+    const state = current();
+    set({ ...state, flip: !state.flip });
   });
 
   const sliders: { key: 'q' | 'r'; axis: 'x' | 'y' | 'z'; slider: Slider }[] = [];
@@ -194,7 +204,7 @@ export function createCrossControls(
   scalarBox.append(summary, scalarHelp, ...scalarSliders.map((s) => s.element));
   if (!isPure(initial)) scalarBox.open = true;
 
-  controls.append(presetRow, vectors, note, polarBox, scalarBox);
+  controls.append(presetRow, flip, vectors, note, polarBox, scalarBox);
 
   return {
     element: controls,
@@ -213,6 +223,8 @@ export function createCrossControls(
       }
     },
     show(state) {
+      const flipped = String(state.flip);
+      if (flip.getAttribute('aria-pressed') !== flipped) flip.setAttribute('aria-pressed', flipped);
       // Angles from q need a q: say so at the sliders, which stay where they were.
       const noQ = length(state.q) === 0;
       if (noQ !== polarDisabled) {

@@ -47,7 +47,7 @@ interface Arc {
 function createArc(color: THREE.ColorRepresentation): Arc {
   const material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
   const mesh = new THREE.Mesh(new THREE.BufferGeometry(), material);
-  const headGeometry = new THREE.ConeGeometry(0.045, 0.13, 16);
+  const headGeometry = new THREE.ConeGeometry(0.06, 0.17, 16);
   const head = new THREE.Mesh(headGeometry, material);
   mesh.add(head);
   const tangent = new THREE.Vector3();
@@ -174,7 +174,9 @@ export function createCrossScene(stage: Stage, onDrag?: TipDrag): CrossScene {
       k = held ?? sceneScale(state);
       q.set(state.q.x, state.q.y, state.q.z).multiplyScalar(k);
       r.set(state.r.x, state.r.y, state.r.z).multiplyScalar(k);
-      const cv = cross(state.q, state.r);
+      // r × q = −(q × r): the same plane, the other perpendicular, the curl the other way.
+      const [first, second] = state.flip ? [r, q] : [q, r];
+      const cv = state.flip ? cross(state.r, state.q) : cross(state.q, state.r);
       c.set(cv.x, cv.y, cv.z).multiplyScalar(k);
       const g = geometry(state);
 
@@ -189,6 +191,8 @@ export function createCrossScene(stage: Stage, onDrag?: TipDrag): CrossScene {
       handles?.q.place(q);
       handles?.r.place(r);
       tip(cLabel, c, 0.3);
+      const cName = state.flip ? 'r × q' : 'q × r';
+      if (cLabel.element.textContent !== cName) cLabel.element.textContent = cName;
       cLabel.visible = g.kind === 'general';
 
       const corners = [new THREE.Vector3(), q, q.clone().add(r), r];
@@ -203,7 +207,7 @@ export function createCrossScene(stage: Stage, onDrag?: TipDrag): CrossScene {
       edges.visible = g.kind === 'general';
 
       const radius = Math.max(0.18, Math.min(q.length(), r.length()) * 0.35);
-      const shown = g.kind === 'general' && arc.set(q, r, radius);
+      const shown = g.kind === 'general' && arc.set(first, second, radius);
       arc.mesh.visible = shown;
       phiLabel.visible = shown;
       if (shown) {
@@ -218,7 +222,7 @@ export function createCrossScene(stage: Stage, onDrag?: TipDrag): CrossScene {
 
       stage.describe(
         g.kind === 'general'
-          ? 'The vectors q (orange) and r (blue) from the origin, the parallelogram they span, the angle φ between them, and their cross product q × r (green), perpendicular to both.'
+          ? `The vectors q (orange) and r (blue) from the origin, the parallelogram they span, the angle φ between them with the right-hand curl from ${state.flip ? 'r to q' : 'q to r'}, and their cross product ${cName} (green), perpendicular to both.`
           : 'The vectors q (orange) and r (blue) from the origin. They are parallel or zero, so their cross product is zero and not drawn.',
       );
       stage.requestRender();

@@ -6,7 +6,7 @@
  */
 import { angleBetween, cross, dot3, length, quat, scale3, sub3, vec3 } from '../../math';
 import type { Quat, Vec3 } from '../../math';
-import { numberParam, vec3Param } from '../../ui/url-state';
+import { boolParam, numberParam, vec3Param } from '../../ui/url-state';
 
 export interface CrossState {
   /** The vector part of q: `x1 i + y1 j + z1 k`. */
@@ -17,6 +17,8 @@ export interface CrossState {
   readonly a1: number;
   /** Scalar part of r (0: r is pure). */
   readonly a2: number;
+  /** The figure shows r × q, curling from r to q, instead of q × r (the panels stay q, r). */
+  readonly flip: boolean;
 }
 
 /** Slider and URL bounds for every component, so that the errata page's `q=1,2,3&r=4,5,6` fits. */
@@ -31,9 +33,10 @@ export const schema = {
   r: vec3Param({ default: DEFAULT_R, min: COMPONENT_MIN, max: COMPONENT_MAX, digits: 3 }),
   a1: numberParam({ default: 0, min: COMPONENT_MIN, max: COMPONENT_MAX, digits: 3 }),
   a2: numberParam({ default: 0, min: COMPONENT_MIN, max: COMPONENT_MAX, digits: 3 }),
+  flip: boolParam(false),
 };
 
-export const DEFAULT_STATE: CrossState = { q: DEFAULT_Q, r: DEFAULT_R, a1: 0, a2: 0 };
+export const DEFAULT_STATE: CrossState = { q: DEFAULT_Q, r: DEFAULT_R, a1: 0, a2: 0, flip: false };
 
 /** q as a quaternion `a1 + x1 i + y1 j + z1 k`. */
 export function quatQ(s: CrossState): Quat {
@@ -156,17 +159,17 @@ export const PRESETS: readonly Preset[] = [
   {
     id: 'ij',
     label: 'q = i, r = j',
-    state: { q: vec3(1, 0, 0), r: vec3(0, 1, 0), a1: 0, a2: 0 },
+    state: { q: vec3(1, 0, 0), r: vec3(0, 1, 0), a1: 0, a2: 0, flip: false },
   },
   {
     id: 'perpendicular',
     label: 'Perpendicular',
-    state: { q: vec3(1, 1, 0), r: vec3(-1, 1, 1), a1: 0, a2: 0 },
+    state: { q: vec3(1, 1, 0), r: vec3(-1, 1, 1), a1: 0, a2: 0, flip: false },
   },
   {
     id: 'parallel',
     label: 'Parallel',
     // Across the default view, not along it: r = 2q, both seen side on.
-    state: { q: vec3(1, -1, 0.5), r: vec3(2, -2, 1), a1: 0, a2: 0 },
+    state: { q: vec3(1, -1, 0.5), r: vec3(2, -2, 1), a1: 0, a2: 0, flip: false },
   },
 ];

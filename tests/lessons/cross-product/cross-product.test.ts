@@ -28,6 +28,7 @@ const pureState = (q: [number, number, number], r: [number, number, number]): Cr
   r: vec3(...r),
   a1: 0,
   a2: 0,
+  flip: false,
 });
 
 describe('cross-product state', () => {
@@ -53,7 +54,13 @@ describe('cross-product state', () => {
   });
 
   it('round-trips a state through the URL and omits defaults', () => {
-    const state: CrossState = { q: vec3(1, -2.5, 0), r: vec3(0.1, 0, 3), a1: 0.5, a2: 0 };
+    const state: CrossState = {
+      q: vec3(1, -2.5, 0),
+      r: vec3(0.1, 0, 3),
+      a1: 0.5,
+      a2: 0,
+      flip: false,
+    };
     const params = new URLSearchParams();
     writeParams(schema, state, params);
     expect(params.has('a2')).toBe(false);
