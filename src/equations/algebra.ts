@@ -12,7 +12,7 @@ import {
   type Imaginary,
   type Unit,
 } from './forms';
-import { num, quatParen, quatTex } from './format';
+import { num, quatTex } from './format';
 import type { Check, EquationForm, EquationView } from './types';
 
 const I = quat(0, 1, 0, 0);
@@ -138,11 +138,10 @@ export function table1(
   cell: { row: Imaginary; col: Imaginary } = { row: 'k', col: 'i' },
   explain?: TableExplanation,
 ): EquationView {
-  const a = STANDARD_UNITS[cell.row];
-  const b = STANDARD_UNITS[cell.col];
-  const product = multiply(a, b);
+  // The math module's product of the two units, beside the table's entry for them.
+  const product = multiply(STANDARD_UNITS[cell.row], STANDARD_UNITS[cell.col]);
   const spelled = (table: typeof CORRECT_TABLE_1) =>
-    String.raw`\begin{gathered} ${tableTex(table, cell)} \\[4pt] \mathbf{${cell.row}}\,\mathbf{${cell.col}} = ${quatParen(a)}${quatParen(b)} = ${quatTex(product)}, \ \text{table: } ${unitTex(table[cell.row][cell.col])}${explain ? String.raw` \\[4pt] ${explain.tex}` : ''} \end{gathered}`;
+    String.raw`\begin{gathered} ${tableTex(table, cell)} \\[4pt] \mathbf{${cell.row}}\,\mathbf{${cell.col}} = ${quatTex(product)}, \ \text{table: } ${unitTex(table[cell.row][cell.col])}${explain ? String.raw` \\[4pt] ${explain.tex}` : ''} \end{gathered}`;
   const withExplanation = (check: Check): Check => (explain ? worst(check, explain.check) : check);
   const entry = (table: typeof CORRECT_TABLE_1): string =>
     table[cell.row][cell.col].replace('-', '\u2212');

@@ -33,7 +33,7 @@ export function thm221(q: Quat, polar: PolarForm = toPolar(q)): EquationView {
     label: 'Thm 2.2.1',
     title: 'Polar form',
     symbolic: String.raw`\mathbf{q} = |\mathbf{q}|\bigl(\cos(\theta) + \mathbf{u}\sin(\theta)\bigr)`,
-    substituted: String.raw`\begin{aligned} \mathbf{q} &= ${quatTex(q)} \\ |\mathbf{q}| &= ${num(n)}, \quad \theta = ${num(theta)}\ (${angleTex(theta)}), \quad \mathbf{u} = ${pureTex(u)} \\ |\mathbf{q}|\bigl(\cos(\theta) + \mathbf{u}\sin(\theta)\bigr) &= ${quatTex(rebuilt)} \end{aligned}`,
+    substituted: String.raw`\begin{aligned} \mathbf{q} &= ${quatTex(q)} \\ |\mathbf{q}| &= ${num(n)}, \quad \theta = ${num(theta)}\ (${angleTex(theta)}) \\ \mathbf{u} &= ${pureTex(u)} \\ |\mathbf{q}|\bigl(\cos(\theta) + \mathbf{u}\sin(\theta)\bigr) & \\ &= ${quatTex(rebuilt)} \end{aligned}`,
     check: checkResidual(quatDistance(rebuilt, q), quatScale(q)),
     notes: [
       'u is a pure unit quaternion and θ ∈ [0, π]; when q is real, u can be any unit vector.',

@@ -1,7 +1,7 @@
 /**
  * Equations fit their panels: a formula a little too wide is drawn smaller, one much too wide is
- * broken over lines at its relations, and only what is wider even then scrolls sideways. At
- * 1280 px no panel scrolls; on a 390 px phone at most three do.
+ * broken over lines at its relations, and only what is wider even then would scroll sideways. At
+ * 1280 px and on a 390 px phone no panel scrolls, so none hides its result.
  */
 import type { Page } from '@playwright/test';
 import { expect, LESSONS, openLesson, test } from './fixtures';
@@ -37,7 +37,7 @@ test.describe('at 1280×800', () => {
 
 test.describe('at 390×844', () => {
   test.use({ viewport: { width: 390, height: 844 } });
-  test('at most three equation panels of all the lessons scroll sideways, none hiding more than half', async ({
+  test('no equation panel of any lesson scrolls sideways, so none hides its result', async ({
     page,
   }) => {
     test.setTimeout(240_000);
@@ -46,8 +46,6 @@ test.describe('at 390×844', () => {
       await openLesson(page, lesson.id);
       for (const w of await overflowing(page)) wide.push({ ...w, id: `${lesson.id} ${w.id}` });
     }
-    console.log(`panels that scroll at 390 px: ${JSON.stringify(wide)}`);
-    expect(wide.length, JSON.stringify(wide)).toBeLessThanOrEqual(3);
-    for (const w of wide) expect(w.hidden, w.id).toBeLessThan(0.5);
+    expect(wide).toEqual([]);
   });
 });

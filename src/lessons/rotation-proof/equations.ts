@@ -230,7 +230,8 @@ export function case3View(s: ProofState): EquationView {
     label: 'Case 3',
     title: 'Any q: the sum of cases 1 and 2',
     symbolic: T`\begin{aligned} \mathbf{q} &= \mathbf{q}_\parallel + \mathbf{q}_\perp, \quad \mathbf{q}_\parallel = (\mathbf{q}\cdot\mathbf{u})\,\mathbf{u} \\ R\mathbf{q} &= R\mathbf{q}_\parallel + R\mathbf{q}_\perp = \mathbf{q}_\parallel + \cos(2\theta)\,\mathbf{q}_\perp + \sin(2\theta)\,(\mathbf{u}\times\mathbf{q}_\perp) \end{aligned}`,
-    substituted: T`\begin{aligned} \mathbf{q}_\parallel &= ${pureTex(parallel)}, \quad \mathbf{q}_\perp = ${pureTex(perpendicular)} \\ R\mathbf{q}_\parallel + R\mathbf{q}_\perp &= ${pureTex(add3(rPar, rPerp))} \\ \mathbf{q}_\parallel + \cos(2\theta)\,\mathbf{q}_\perp + \sin(2\theta)\,(\mathbf{u}\times\mathbf{q}_\perp) &= ${pureTex(closed)} \\ \mathbf{r}\mathbf{q}\mathbf{r}^* &= ${pureTex(rq)} \end{aligned}`,
+    // One relation a row, the closed form's symbols on a row of their own: a phone fits it.
+    substituted: T`\begin{aligned} \mathbf{q}_\parallel &= ${pureTex(parallel)} \\ \mathbf{q}_\perp &= ${pureTex(perpendicular)} \\ R\mathbf{q}_\parallel + R\mathbf{q}_\perp &= ${pureTex(add3(rPar, rPerp))} \\ \mathbf{q}_\parallel + \cos(2\theta)\,\mathbf{q}_\perp &+ \sin(2\theta)\,(\mathbf{u}\times\mathbf{q}_\perp) \\ &= ${pureTex(closed)} \\ \mathbf{r}\mathbf{q}\mathbf{r}^* &= ${pureTex(rq)} \end{aligned}`,
     check: checkResidual(residual, scale),
     notes: [
       'R is linear, so it is enough to know what it does to u and to two vectors perpendicular to u: a basis of 3D space.',
