@@ -121,10 +121,14 @@ test.describe('equation panels', () => {
   test('a wide equation far down the page, not yet laid out, is reachable with the keyboard and says it scrolls once it is', async ({
     page,
   }) => {
-    // On a phone, case 3's substituted form is still wider than its panel once drawn as small as
-    // it may be and broken at its relations (at 1280 px every panel now fits).
+    // Every panel now fits a phone, so make case 3 too wide as a reader's large minimum font size
+    // would: its maths may not be drawn smaller than twice the size.
     await page.setViewportSize({ width: 390, height: 600 });
     await openLesson(page, 'rotation-proof');
+    await page.addStyleTag({
+      content:
+        '.eqp[data-eq="case3"] .eqp-math .katex-display > .katex { font-size: 2.4em !important; }',
+    });
     const area = page.locator('.lesson-text .eqp[data-eq="case3"] .eqp-math');
     await expect(area).toBeAttached();
     // Far below the view, its block is skipped (content-visibility), and it stays focusable.
