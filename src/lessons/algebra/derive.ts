@@ -6,12 +6,10 @@
  *   ji = −k in the same way;
  * - {@link cellDerivation}: how each entry of Table 1 follows from Eq 1, for the picked cell.
  */
-import { checkResidual, quatDistance, type Check } from '../../equations';
-import { identity, multiply, quat, scale, type Quat } from '../../math';
+import { STANDARD_UNITS as UNIT, checkResidual, quatDistance, type Check } from '../../equations';
+import { identity, multiply, scale, type Quat } from '../../math';
 // Types only: the state's URL schema counts this module's steps.
 import type { Cell } from './state';
-
-const UNIT = { i: quat(0, 1, 0, 0), j: quat(0, 0, 1, 0), k: quat(0, 0, 0, 1) } as const;
 
 /**
  * The value of a product written in the units: `i`, `j`, `k`, `1`, a `−` (or `-`) that negates

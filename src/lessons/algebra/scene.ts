@@ -12,7 +12,9 @@ import type { Quat } from '../../math';
 import { createArrow } from '../../render/arrow';
 import { AXIS_COLORS, createLabel } from '../../render/axes';
 import type { Stage } from '../../render/stage';
+import { createSignedBar } from '../../ui/signed-bar';
 import { UNIT, cellParts, commutator, type AlgebraState, type Cell } from './state';
+import { unitName } from './table';
 
 export const COLORS = { q: '#E69F00', r: '#0072B2', qr: '#009E73', rq: '#D55E00' } as const;
 
@@ -37,18 +39,6 @@ export interface AlgebraScene {
 
 /** Radius of the right-hand curl, world units: inside the unit arrows, clear of their heads. */
 const CURL_RADIUS = 0.62;
-
-/** The plain name of ±1, ±i, ±j or ±k. */
-function unitLabel(q: Quat): string {
-  const parts: [number, string][] = [
-    [q.w, '1'],
-    [q.x, 'i'],
-    [q.y, 'j'],
-    [q.z, 'k'],
-  ];
-  const [c, name] = parts.find(([x]) => Math.abs(x) > 0.5) ?? [0, '0'];
-  return `${c < 0 ? '−' : ''}${name}`;
-}
 
 /**
  * A Table 1 entry in the figure: the factors a and b along their axes, their product, and a
@@ -101,7 +91,7 @@ function createCellView(group: THREE.Group) {
       bLabel.visible = !same;
       curl.visible = !same;
       product.object.visible = !same;
-      const name = `${row}${col} = ${unitLabel(qp)}`;
+      const name = `${row}${col} = ${unitName(qp)}`;
       pLabel.element.textContent = same ? `${row}${row} = −1: no vector part` : name;
       if (same) {
         pLabel.position
@@ -120,7 +110,7 @@ function createCellView(group: THREE.Group) {
       // The curl turns from a towards b about a × b, which is the product.
       basis.makeBasis(va.clone().normalize(), vb.clone().normalize(), vc.clone().normalize());
       curl.quaternion.setFromRotationMatrix(basis);
-      return `The figure shows ${row} and ${col} and their product ${name}: turning from ${row} towards ${col}, the right hand's thumb points along ${unitLabel(qp)}, their cross product.`;
+      return `The figure shows ${row} and ${col} and their product ${name}: turning from ${row} towards ${col}, the right hand's thumb points along ${unitName(qp)}, their cross product.`;
     },
     dispose() {
       a.dispose();
@@ -147,16 +137,11 @@ function createScalarBox(stage: Stage) {
     name.className = 'al-sbox-name';
     name.textContent = `S(${key})`;
     name.style.color = COLORS[key];
-    const bar = document.createElement('span');
-    bar.className = 'al-sbar';
-    const fill = document.createElement('span');
-    fill.className = 'al-sbar-fill';
-    fill.style.background = COLORS[key];
-    bar.append(fill);
+    const bar = createSignedBar(COLORS[key]);
     const value = document.createElement('span');
     value.className = 'al-sbox-value';
-    box.append(name, bar, value);
-    return { key, fill, value, shown: '' };
+    box.append(name, bar.element, value);
+    return { key, bar, value, shown: '' };
   });
   stage.element.append(box);
   return {
@@ -166,8 +151,7 @@ function createScalarBox(stage: Stage) {
         const x = values[row.key];
         const n = norm(x);
         const w = n > 0 ? x.w / n : 0;
-        // A transform, not a width: the bar moves without laying the box out again.
-        row.fill.style.transform = `scaleX(${w.toFixed(4)})`;
+        row.bar.set(w);
         const text = x.w
           .toFixed(2)
           .replace('-', '−')

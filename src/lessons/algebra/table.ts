@@ -6,7 +6,7 @@
  */
 import { multiply } from '../../math';
 import type { Quat } from '../../math';
-import { CELLS, UNIT, type Cell } from './state';
+import { CELLS, Q8, UNIT, type Cell } from './state';
 
 const NAMES = ['1', 'i', 'j', 'k'] as const;
 type Name = (typeof NAMES)[number];
@@ -153,7 +153,7 @@ export function createTable(onPick: (cell: Cell) => void): TableWidget {
 
 /** The powers of one element of Q8, x, x², … up to 1, each multiplied out by the math module. */
 export function powersOf(name: string): string[] {
-  const element = Q8_BY_NAME[name];
+  const element = Q8.find((e) => e.name === name)?.q;
   if (!element) return [];
   const out: string[] = [];
   let power = element;
@@ -164,17 +164,6 @@ export function powersOf(name: string): string[] {
   }
   return out;
 }
-
-const Q8_BY_NAME: Record<string, Quat> = {
-  '1': UNIT['1'],
-  '−1': { w: -1, x: 0, y: 0, z: 0 },
-  i: UNIT.i,
-  '−i': { w: 0, x: -1, y: 0, z: 0 },
-  j: UNIT.j,
-  '−j': { w: 0, x: 0, y: -1, z: 0 },
-  k: UNIT.k,
-  '−k': { w: 0, x: 0, y: 0, z: -1 },
-};
 
 /** What focusing or hovering an element of Q8 says: its powers, and the cycle they make. */
 export function powersText(name: string): string {

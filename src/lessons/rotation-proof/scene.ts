@@ -11,6 +11,7 @@ import type { Vec3 } from '../../math';
 import { createArrow } from '../../render/arrow';
 import { createLabel } from '../../render/axes';
 import type { Stage } from '../../render/stage';
+import { createSignedBar } from '../../ui/signed-bar';
 import {
   applyR,
   caseVector,
@@ -125,12 +126,13 @@ export function createProofScene(stage: Stage): ProofScene {
   group.add(rVector.object, rVectorLabel);
   const rBox = document.createElement('div');
   rBox.className = 'rp-rbox';
-  rBox.innerHTML =
-    '<span class="rp-rbox-name"></span><span class="rp-rbar"><span class="rp-rbar-fill"></span></span><span class="rp-rbox-value"></span>';
+  const rName = document.createElement('span');
+  rName.className = 'rp-rbox-name';
+  const rBar = createSignedBar('#cc79a7', 'rp-rbar');
+  const rValue = document.createElement('span');
+  rValue.className = 'rp-rbox-value';
+  rBox.append(rName, rBar.element, rValue);
   stage.element.append(rBox);
-  const rName = rBox.querySelector<HTMLElement>('.rp-rbox-name')!;
-  const rFill = rBox.querySelector<HTMLElement>('.rp-rbar-fill')!;
-  const rValue = rBox.querySelector<HTMLElement>('.rp-rbox-value')!;
 
   const basis = new THREE.Matrix4();
   const up = new THREE.Vector3(0, 1, 0);
@@ -257,8 +259,7 @@ export function createProofScene(stage: Stage): ProofScene {
         state.nonPure ? '(cos θ + s sin θ)' : 'cos θ'
       }`;
       rValue.textContent = w.toFixed(3).replace('-', '−');
-      rFill.style.left = `${50 + Math.min(0, w) * 50}%`;
-      rFill.style.width = `${Math.abs(Math.max(-1, Math.min(1, w))) * 50}%`;
+      rBar.set(w);
 
       // The terms of the line on show. Along u (case 1) they would hide in the axis: beside it.
       const line = currentStep(state);
