@@ -247,13 +247,25 @@ test('the Reset view button brings the camera back after the view is turned', as
   await openLesson(page, LESSONS[0]!.id);
   const canvas = page.locator('.lesson-figure canvas');
   await page.mouse.move(0, 0);
-  // The worker's first frame, then a moment for any frame asked for while it loaded.
   await expect.poll(() => frames(page)).toBeGreaterThan(0);
-  await page.waitForTimeout(500);
   const box = (await canvas.boundingBox())!;
   // The scene above the Reset button (whose own hover and focus styles are not the point here).
   const clip = { x: box.x, y: box.y, width: box.width, height: box.height - 70 };
-  const start = await page.screenshot({ clip });
+  // The view to come back to is the settled one: on a loaded machine a frame asked for while the
+  // worker loaded can land later than any fixed wait, so wait until two captures agree.
+  let start = await page.screenshot({ clip });
+  await expect
+    .poll(
+      async () => {
+        await page.waitForTimeout(250);
+        const next = await page.screenshot({ clip });
+        const still = next.equals(start);
+        start = next;
+        return still;
+      },
+      { timeout: 15_000 },
+    )
+    .toBe(true);
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.down();
   await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 40, { steps: 8 });
@@ -263,6 +275,6 @@ test('the Reset view button brings the camera back after the view is turned', as
   await page.getByRole('button', { name: 'Reset view' }).click();
   await page.mouse.move(0, 0);
   await expect
-    .poll(async () => (await page.screenshot({ clip })).equals(start), { timeout: 5000 })
+    .poll(async () => (await page.screenshot({ clip })).equals(start), { timeout: 15_000 })
     .toBe(true);
 });
