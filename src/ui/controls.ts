@@ -3,7 +3,7 @@
  * its value and unit, a toggle button with aria-pressed, a plain button and a select.
  */
 import { displayDecimals, keyStep, parseTyped, stepBy } from './slider-model';
-import { setText } from './text';
+import { setAttr, setText } from './text';
 
 /** How long a dragged slider rests before its number field shows the new value, in ms. */
 const FIELD_SETTLE_MS = 200;
@@ -243,7 +243,7 @@ export function createToggle(options: ToggleOptions): Toggle {
   element.type = 'button';
   element.className = 'control-toggle';
   element.textContent = options.label;
-  const set = (pressed: boolean): void => element.setAttribute('aria-pressed', String(pressed));
+  const set = (pressed: boolean): void => setAttr(element, 'aria-pressed', String(pressed));
   set(options.pressed);
   element.addEventListener('click', () => {
     const pressed = element.getAttribute('aria-pressed') !== 'true';

@@ -46,6 +46,7 @@
  */
 import type { EquationForm, EquationView } from '../equations';
 import { renderMathml, renderTex } from './katex';
+import { setAttr, setText } from './text';
 import {
   SLOT_ATTRIBUTE,
   changedSlots,
@@ -433,7 +434,7 @@ class MathArea {
     const slots = this.mathmlSlots;
     if (slots) for (const [i, value] of this.pendingMath) slots.get(i)!.data = value;
     this.pendingMath.clear();
-    if (this.annotation) this.annotation.textContent = this.tex;
+    if (this.annotation) setText(this.annotation, this.tex);
   }
 
   dispose(): void {
@@ -773,8 +774,8 @@ export function createEquationPanel(
     const f = form();
     const line = checkLine(f.check);
     if (line.text !== lastCheck) {
-      check.textContent = line.text;
-      check.dataset.status = line.status;
+      setText(check, line.text);
+      setAttr(check, 'data-status', line.status);
       lastCheck = line.text;
     }
     // Announce only a change of verdict, not every new residual while a slider moves.

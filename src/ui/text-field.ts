@@ -4,6 +4,7 @@
  * and read with the hint through `aria-describedby`).
  */
 import { uniqueId } from './controls';
+import { setAttr, setHidden, setText } from './text';
 import './text-field.css';
 
 export interface TextField {
@@ -55,12 +56,13 @@ export function createTextField(options: {
     },
     showMessage(text) {
       message = text;
-      error.textContent = text ?? '';
-      error.hidden = text === null;
-      if (text) input.setAttribute('aria-invalid', 'true');
-      else input.removeAttribute('aria-invalid');
+      // A lesson clears the message on every valid update (every slider step): write only changes.
+      setText(error, text ?? '');
+      setHidden(error, text === null);
+      if (text) setAttr(input, 'aria-invalid', 'true');
+      else if (input.hasAttribute('aria-invalid')) input.removeAttribute('aria-invalid');
       // The message first: it is what the reader needs on coming back to the field.
-      input.setAttribute('aria-describedby', text ? `${error.id} ${hint.id}` : hint.id);
+      setAttr(input, 'aria-describedby', text ? `${error.id} ${hint.id}` : hint.id);
     },
   };
 }

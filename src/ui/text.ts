@@ -14,3 +14,16 @@ export function setText(node: Node, text: string): void {
     node.textContent = text;
   }
 }
+
+/**
+ * Sets an attribute only when its value changes. Chromium queues a mutation and invalidates style
+ * for every write, even of the same value, and a lesson's update runs on every slider step.
+ */
+export function setAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}
+
+/** Shows or hides `el`, writing `hidden` only when it changes (see {@link setAttr}). */
+export function setHidden(el: HTMLElement, hidden: boolean): void {
+  if (el.hidden !== hidden) el.hidden = hidden;
+}

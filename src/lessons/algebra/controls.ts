@@ -9,6 +9,7 @@ import { createQuatField, type QuatField } from '../../ui/quat-field';
 import { QUAT_PART_LIMIT } from '../../ui/url-state';
 import { COLORS } from './scene';
 import { PRESETS, type AlgebraState } from './state';
+import { setAttr } from '../../ui/text';
 
 /** The control a change came from: its own display is left alone. */
 export type ChangeSource = 'q' | 'r' | 's' | 'slider';
@@ -107,7 +108,8 @@ export function createAlgebraControls(
   const markPresets = (next: AlgebraState): void => {
     for (const { preset, button } of presetButtons) {
       const applied = preset.apply(next);
-      button.setAttribute(
+      setAttr(
+        button,
         'aria-pressed',
         String(same(applied.q, next.q) && same(applied.r, next.r) && same(applied.s, next.s)),
       );

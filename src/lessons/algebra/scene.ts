@@ -15,6 +15,7 @@ import type { Stage } from '../../render/stage';
 import { createSignedBar } from '../../ui/signed-bar';
 import { UNIT, cellParts, commutator, type AlgebraState, type Cell } from './state';
 import { unitName } from './table';
+import { setHidden, setText } from '../../ui/text';
 
 export const COLORS = { q: '#E69F00', r: '#0072B2', qr: '#009E73', rq: '#D55E00' } as const;
 
@@ -83,7 +84,7 @@ function createCellView(group: THREE.Group) {
       vc.set(qp.x, qp.y, qp.z).multiplyScalar(FIT);
       a.set(va);
       a.setColor(colour(qa));
-      aLabel.element.textContent = `${row}, first`;
+      setText(aLabel.element, `${row}, first`);
       // Along the shaft: past the tip, a label would sit on the axis's own i, j or k.
       aLabel.position.copy(va).multiplyScalar(0.62);
       const same = row === col;
@@ -92,7 +93,7 @@ function createCellView(group: THREE.Group) {
       curl.visible = !same;
       product.object.visible = !same;
       const name = `${row}${col} = ${unitName(qp)}`;
-      pLabel.element.textContent = same ? `${row}${row} = −1: no vector part` : name;
+      setText(pLabel.element, same ? `${row}${row} = −1: no vector part` : name);
       if (same) {
         pLabel.position
           .copy(va)
@@ -102,7 +103,7 @@ function createCellView(group: THREE.Group) {
       }
       b.set(vb);
       b.setColor(colour(qb));
-      bLabel.element.textContent = `${col}, second`;
+      setText(bLabel.element, `${col}, second`);
       bLabel.position.copy(vb).multiplyScalar(0.62);
       product.set(vc);
       product.setColor(colour(qp));
@@ -158,7 +159,7 @@ function createScalarBox(stage: Stage) {
           .replace(/^−0\.00$/, '0.00');
         if (text !== row.shown) {
           row.shown = text;
-          row.value.textContent = text;
+          setText(row.value, text);
         }
       }
     },
@@ -209,7 +210,7 @@ export function createAlgebraScene(stage: Stage): AlgebraScene {
       scalars.update({ q: state.q, r: state.r, qr, rq });
       for (const o of quatArrows) o.visible = cell === null;
       cellView.group.visible = cell !== null;
-      scalars.element.hidden = cell !== null;
+      setHidden(scalars.element, cell !== null);
       if (cell !== null) {
         stage.describe(cellView.show(cell));
         stage.requestRender();
@@ -220,7 +221,7 @@ export function createAlgebraScene(stage: Stage): AlgebraScene {
       show('qr', qr);
       show('rq', rq);
       const { commute } = commutator(state.q, state.r);
-      labels.qr.element.textContent = commute ? 'V(qr) = V(rq)' : 'V(qr)';
+      setText(labels.qr.element, commute ? 'V(qr) = V(rq)' : 'V(qr)');
       if (commute) labels.rq.visible = false;
       stage.describe(
         `The vector parts of q (orange), r (blue), qr (green) and rq (vermillion) as arrows. ${commute ? 'qr and rq are equal: this pair commutes.' : 'qr and rq point different ways: this pair does not commute.'}`,

@@ -7,6 +7,7 @@
 import { multiply } from '../../math';
 import type { Quat } from '../../math';
 import { CELLS, Q8, UNIT, type Cell } from './state';
+import { setAttr, setText } from '../../ui/text';
 
 const NAMES = ['1', 'i', 'j', 'k'] as const;
 type Name = (typeof NAMES)[number];
@@ -130,19 +131,23 @@ export function createTable(onPick: (cell: Cell) => void): TableWidget {
     set(selected, printed) {
       for (const [cell, b] of buttons) {
         const on = cell === selected;
-        b.setAttribute('aria-pressed', String(on));
-        b.tabIndex = on ? 0 : -1;
+        // Called on every change of the lesson: write only what differs.
+        setAttr(b, 'aria-pressed', String(on));
+        if (b.tabIndex !== (on ? 0 : -1)) b.tabIndex = on ? 0 : -1;
         const wrong = printed ? PRINTED[cell] : undefined;
         const value = wrong ?? (b.dataset.value as string);
-        b.textContent = value;
-        b.classList.toggle('is-printed', wrong !== undefined);
+        setText(b, value);
+        if (b.classList.contains('is-printed') !== (wrong !== undefined))
+          b.classList.toggle('is-printed', wrong !== undefined);
         const [row, col] = [cell[0], cell[1]];
-        b.setAttribute(
+        setAttr(
+          b,
           'aria-label',
           `${row} times ${col} = ${value.replace('−', 'minus ')}${wrong ? ' (as the paper prints it; wrong)' : ''}`,
         );
       }
-      wrap.classList.toggle('is-printed', printed);
+      if (wrap.classList.contains('is-printed') !== printed)
+        wrap.classList.toggle('is-printed', printed);
     },
     dispose() {
       table.removeEventListener('keydown', onKey);

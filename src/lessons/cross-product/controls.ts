@@ -5,6 +5,7 @@
  */
 import { length, vec3 } from '../../math';
 import { createSlider, type Slider } from '../../ui/controls';
+import { setAttr, setHidden, setText } from '../../ui/text';
 import { COLORS } from './scene';
 import {
   COMPONENT_MAX,
@@ -237,10 +238,10 @@ export function createCrossControls(
         polarHelp.classList.toggle('is-warning', noQ);
       }
       const text = degenerateNote(state);
-      note.textContent = text ?? '';
-      note.hidden = text === null;
+      setText(note, text ?? '');
+      setHidden(note, text === null);
       for (const { preset, button } of presetButtons)
-        button.setAttribute('aria-pressed', String(sameState(preset.state, state)));
+        setAttr(button, 'aria-pressed', String(sameState(preset.state, state)));
     },
   };
 }

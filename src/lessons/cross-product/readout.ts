@@ -7,6 +7,7 @@ import { formatPlain } from '../../equations';
 import { angleBetween, cross, dot3, length } from '../../math';
 import type { Vec3 } from '../../math';
 import { renderTex } from '../../ui/katex';
+import { setText } from '../../ui/text';
 import { COLORS, sceneScale } from './scene';
 import type { CrossState } from './state';
 
@@ -49,14 +50,17 @@ export function createReadout(): CrossReadout {
   return {
     element: readout,
     update(state) {
-      rows.dot.textContent = formatPlain(dot3(state.q, state.r));
-      rows.cross.textContent = vecText(cross(state.q, state.r));
-      rows.area.textContent = formatPlain(length(cross(state.q, state.r)));
+      setText(rows.dot, formatPlain(dot3(state.q, state.r)));
+      setText(rows.cross, vecText(cross(state.q, state.r)));
+      setText(rows.area, formatPlain(length(cross(state.q, state.r))));
       const zero = length(state.q) === 0 || length(state.r) === 0;
-      rows.phi.textContent = zero
-        ? 'undefined (a vector is zero)'
-        : `${formatPlain((angleBetween(state.q, state.r) * 180) / Math.PI)}° = ${formatPlain(angleBetween(state.q, state.r))} rad`;
-      rows.scale.textContent = `each axis arrow is ${formatPlain(1.5 / sceneScale(state))} units long`;
+      setText(
+        rows.phi,
+        zero
+          ? 'undefined (a vector is zero)'
+          : `${formatPlain((angleBetween(state.q, state.r) * 180) / Math.PI)}° = ${formatPlain(angleBetween(state.q, state.r))} rad`,
+      );
+      setText(rows.scale, `each axis arrow is ${formatPlain(1.5 / sceneScale(state))} units long`);
     },
   };
 }

@@ -26,6 +26,7 @@ import {
   type EulerState,
   type Sequence,
 } from './state';
+import { setText } from '../../ui/text';
 
 /** Where a change came from: the axis field is never rewritten while the student types in it. */
 export type Source = 'field' | 'other';
@@ -68,7 +69,7 @@ export function createModelControls(
     labelled = seq;
     sliders.forEach((slider, i) => {
       const label = slider.element.querySelector('label');
-      if (label) label.textContent = `${ANGLE_NAMES[seq][i]} about ${ANGLE_AXES[seq][i]}`;
+      if (label) setText(label, `${ANGLE_NAMES[seq][i]} about ${ANGLE_AXES[seq][i]}`);
     });
   };
   const negToggle = createToggle({

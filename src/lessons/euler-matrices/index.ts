@@ -21,6 +21,7 @@ import { stageDescription, statusText } from './readout';
 import { createEulerScene } from './scene';
 import { appliedOf, schema, type EulerState } from './state';
 import './style.css';
+import { setText } from '../../ui/text';
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
   const { stage, slots, url } = context;
@@ -70,7 +71,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     scene.update({ applied, axis, angle });
     text.update(state);
     key.update(state);
-    model.status.textContent = statusText(state, axis, angle);
+    setText(model.status, statusText(state, axis, angle));
     stage.describe(stageDescription(state, axis, angle));
     stage.element.dataset.modelMatrix = scene
       .modelMatrix()

@@ -11,6 +11,7 @@ import { AXIS_COLORS, createLabel } from '../../render/axes';
 import type { Stage } from '../../render/stage';
 import { createAirplane } from '../../render/airplane';
 import type { Quat, Vec3 } from '../../math';
+import { setText } from '../../ui/text';
 
 export const MODEL_COLOR = '#E69F00';
 export const AXIS_U_COLOR = '#CC79A7';
@@ -127,7 +128,7 @@ export function createEulerScene(stage: Stage): EulerScene {
     axisBack.quaternion.setFromUnitVectors(UP, u);
     const tip = u.clone().multiplyScalar(1.95);
     axisLabel.position.copy(tip);
-    (axisLabel.element as HTMLElement).textContent = view.angle > Math.PI ? '−u' : 'u';
+    setText(axisLabel.element as HTMLElement, view.angle > Math.PI ? '−u' : 'u');
 
     // A frame (p, w) of the plane perpendicular to u, with p chosen away from the axis.
     const ref = Math.abs(u.z) < 0.9 ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(1, 0, 0);
@@ -163,7 +164,7 @@ export function createEulerScene(stage: Stage): EulerScene {
         .multiplyScalar(0.2);
       angleLabel.position.copy(mid).add(outward);
       const deg = (sweep * 180) / Math.PI;
-      (angleLabel.element as HTMLElement).textContent = `${Number(deg.toFixed(1))}°`;
+      setText(angleLabel.element as HTMLElement, `${Number(deg.toFixed(1))}°`);
     }
   };
 

@@ -11,6 +11,7 @@ import {
   type Toggle,
 } from '../../ui/controls';
 import { DEG, LOCKED_BELOW, NEAR_BELOW, type GimbalState } from './state';
+import { setText } from '../../ui/text';
 
 export const degreesText = (v: number, digits = 1): string =>
   `${Number(v.toFixed(digits))}°`.replace(/^-/, '\u2212');
@@ -139,7 +140,7 @@ export function createGimbalControls(
     },
     meter(distance, text) {
       meter.value = distance;
-      meterValue.textContent = degreesText(distance);
+      setText(meterValue, degreesText(distance));
       meterBox.dataset.state = lockStateOf(distance);
       if (meterText.textContent !== text) meterText.textContent = text;
     },

@@ -15,6 +15,7 @@ import {
   uniqueId,
   type Slider,
 } from '../../ui/controls';
+import { setAttr, setHidden, setText } from '../../ui/text';
 import { COLORS } from './scene';
 import {
   AXIS_PRESETS,
@@ -320,13 +321,13 @@ export function createProofControls(
       elevationSlider.set(Math.round(elevation));
     }
     if (keep !== 'q') for (const { axis, slider } of qSliders) slider.set(state.q[axis]);
-    note.textContent = caseNote(state);
+    setText(note, caseNote(state));
     caseButtons.forEach((b, i) => {
       const on = CASES[i] === state.case;
-      b.setAttribute('aria-selected', String(on));
-      b.tabIndex = on ? 0 : -1;
+      setAttr(b, 'aria-selected', String(on));
+      if (b.tabIndex !== (on ? 0 : -1)) b.tabIndex = on ? 0 : -1;
     });
-    casePanel.setAttribute('aria-labelledby', `${panelId}-tab-${state.case}`);
+    setAttr(casePanel, 'aria-labelledby', `${panelId}-tab-${state.case}`);
     if (state.case !== tallestCase) {
       tallestCase = state.case;
       tallest = 0;
@@ -334,20 +335,22 @@ export function createProofControls(
     }
     const steps = STEP_COUNTS[state.case];
     stepper.set(state.step, steps, 'Line');
-    negate.setAttribute('aria-pressed', String(state.neg));
-    nonPure.setAttribute('aria-pressed', String(state.nonPure));
-    sSlider.element.hidden = !state.nonPure;
+    setAttr(negate, 'aria-pressed', String(state.neg));
+    setAttr(nonPure, 'aria-pressed', String(state.nonPure));
+    setHidden(sSlider.element, !state.nonPure);
     if (keep !== 's') sSlider.set(state.s);
     for (const { preset, button } of axisButtons)
-      button.setAttribute('aria-pressed', String(close(preset.u, state.u)));
+      setAttr(button, 'aria-pressed', String(close(preset.u, state.u)));
     const inCase1 = state.case === '1';
-    for (const { slider } of qSliders) slider.input.disabled = inCase1;
-    qHint.textContent = inCase1
+    for (const { slider } of qSliders)
+      if (slider.input.disabled !== inCase1) slider.input.disabled = inCase1;
+    const hint = inCase1
       ? 'Case 1 uses q = u, so these sliders wait until you pick case 2 or 3.'
       : state.case === '2'
         ? 'Case 2 uses the part of this q perpendicular to u.'
         : '';
-    qHint.hidden = qHint.textContent === '';
+    setText(qHint, hint);
+    setHidden(qHint, hint === '');
   };
 
   return {

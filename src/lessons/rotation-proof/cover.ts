@@ -7,6 +7,7 @@
 import { formatPlain } from '../../equations';
 import { COLORS } from './scene';
 import type { ProofState } from './state';
+import { setAttr, setText } from '../../ui/text';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 340;
@@ -109,15 +110,21 @@ export function createCoverPlot(host: HTMLElement): CoverPlot {
     update(state) {
       const phi = coverAngle(state);
       const { r, vector } = coverValues(phi);
-      marker.setAttribute('x1', x(phi).toFixed(1));
-      marker.setAttribute('x2', x(phi).toFixed(1));
-      dotR.setAttribute('cx', x(phi).toFixed(1));
-      dotR.setAttribute('cy', y(r).toFixed(1));
-      dotV.setAttribute('cx', x(phi).toFixed(1));
-      dotV.setAttribute('cy', y(vector).toFixed(1));
+      setAttr(marker, 'x1', x(phi).toFixed(1));
+      setAttr(marker, 'x2', x(phi).toFixed(1));
+      setAttr(dotR, 'cx', x(phi).toFixed(1));
+      setAttr(dotR, 'cy', y(r).toFixed(1));
+      setAttr(dotV, 'cx', x(phi).toFixed(1));
+      setAttr(dotV, 'cy', y(vector).toFixed(1));
       const which = state.neg ? '−r' : 'r';
-      readout.textContent = `The figure’s ${which} sits at ${formatPlain(phi, 4)}°: the scalar part of r is ${formatPlain(r, 3)}, the vector’s is ${formatPlain(vector, 3)}. Switch to ${state.neg ? 'r' : '−r'} to jump 360° along: the vector’s curve has the same value there, r’s the opposite.`;
-      title.textContent = `Plot over the rotation angle from 0° to 720°: the scalar part of r repeats only after 720°, the turned vector after 360°. The figure is at ${formatPlain(phi, 4)}°.`;
+      setText(
+        readout,
+        `The figure’s ${which} sits at ${formatPlain(phi, 4)}°: the scalar part of r is ${formatPlain(r, 3)}, the vector’s is ${formatPlain(vector, 3)}. Switch to ${state.neg ? 'r' : '−r'} to jump 360° along: the vector’s curve has the same value there, r’s the opposite.`,
+      );
+      setText(
+        title,
+        `Plot over the rotation angle from 0° to 720°: the scalar part of r repeats only after 720°, the turned vector after 360°. The figure is at ${formatPlain(phi, 4)}°.`,
+      );
     },
   };
 }

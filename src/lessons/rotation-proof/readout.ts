@@ -7,6 +7,7 @@ import type { Vec3 } from '../../math';
 import { renderTex } from '../../ui/katex';
 import { measuredTurn } from './equations';
 import { COLORS } from './scene';
+import { setText } from '../../ui/text';
 import { applyR, caseVector, measuredTurnDegrees, rotor, turnOf, type ProofState } from './state';
 
 export interface ProofReadout {
@@ -48,14 +49,16 @@ export function createReadout(): ProofReadout {
   const update = (state: ProofState): void => {
     const r = rotor(state);
     const v = caseVector(state).vector;
-    rows.r.textContent = quatPlain(r, 3);
-    rows.q.textContent = vecText(v);
-    rows.rq.textContent = vecText(applyR(r, v));
+    setText(rows.r, quatPlain(r, 3));
+    setText(rows.q, vecText(v));
+    setText(rows.rq, vecText(applyR(r, v)));
     const turn = measuredTurn(state);
-    rows.turn.textContent =
+    setText(
+      rows.turn,
       turn === null
         ? 'none: this q lies along u'
-        : `${formatPlain(measuredTurnDegrees(turn, state.theta))}° (2θ = ${formatPlain(turnOf(state.theta))}°)`;
+        : `${formatPlain(measuredTurnDegrees(turn, state.theta))}° (2θ = ${formatPlain(turnOf(state.theta))}°)`,
+    );
   };
 
   return { element, update };

@@ -12,6 +12,7 @@ import { createArrow } from '../../render/arrow';
 import { createLabel } from '../../render/axes';
 import type { Stage } from '../../render/stage';
 import { createSignedBar } from '../../ui/signed-bar';
+import { setText } from '../../ui/text';
 import {
   applyR,
   caseVector,
@@ -188,8 +189,8 @@ export function createProofScene(stage: Stage): ProofScene {
       // In case 1, with no turn (θ = 0°) and after a whole one (θ = 180°), the image is the
       // vector itself: one label at the shared tip, not two drawn over each other.
       const same = along || iv.distanceTo(qv) < 1e-6 * Math.max(1, qv.length());
-      qLabel.element.textContent = along ? 'q = u' : same ? 'q = Rq' : 'q';
-      imageLabel.element.textContent = along ? 'Rq = q' : 'Rq';
+      setText(qLabel.element, along ? 'q = u' : same ? 'q = Rq' : 'q');
+      setText(imageLabel.element, along ? 'Rq = q' : 'Rq');
       if (same) imageLabel.visible = false;
 
       const radius = perp.length();
@@ -234,7 +235,10 @@ export function createProofScene(stage: Stage): ProofScene {
             .add(pv);
           angleLabel.position.copy(mid);
           angleLabel.visible = true;
-          angleLabel.element.textContent = `2θ = ${Math.round(measuredTurnDegrees(turn, state.theta))}°`;
+          setText(
+            angleLabel.element,
+            `2θ = ${Math.round(measuredTurnDegrees(turn, state.theta))}°`,
+          );
         }
       }
 
@@ -249,16 +253,19 @@ export function createProofScene(stage: Stage): ProofScene {
       const vectorShare = state.nonPure ? Math.sqrt(1 - state.s * state.s) : 1;
       const rPart = u.clone().multiplyScalar(1.75 * sign * vectorShare * Math.sin(t));
       rVector.set(rPart, beside);
-      rVectorLabel.element.textContent = state.neg ? '−u sin θ' : 'u sin θ';
+      setText(rVectorLabel.element, state.neg ? '−u sin θ' : 'u sin θ');
       rVectorLabel.visible = rPart.length() > 0.2;
       rVectorLabel.position
         .copy(beside.clone().multiplyScalar(2.2))
         .add(rPart.clone().multiplyScalar(0.55));
       const w = rotor(state).w;
-      rName.textContent = `scalar part of ${state.neg ? '−r' : 'r'}, ${state.neg ? '−' : ''}${
-        state.nonPure ? '(cos θ + s sin θ)' : 'cos θ'
-      }`;
-      rValue.textContent = w.toFixed(3).replace('-', '−');
+      setText(
+        rName,
+        `scalar part of ${state.neg ? '−r' : 'r'}, ${state.neg ? '−' : ''}${
+          state.nonPure ? '(cos θ + s sin θ)' : 'cos θ'
+        }`,
+      );
+      setText(rValue, w.toFixed(3).replace('-', '−'));
       rBar.set(w);
 
       // The terms of the line on show. Along u (case 1) they would hide in the axis: beside it.
@@ -282,8 +289,9 @@ export function createProofScene(stage: Stage): ProofScene {
         const from = v3(a.from, k).add(aside);
         const d = v3(a.to, k).sub(v3(a.from, k));
         arrow.set(d, from);
-        label.element.textContent = a.label;
-        label.element.style.color = COLORS.terms[i % 2]!;
+        setText(label.element, a.label);
+        if (label.element.style.color !== COLORS.terms[i % 2])
+          label.element.style.color = COLORS.terms[i % 2]!;
         // Beside the arrow, pushed across it on screen, first to the side away from the middle
         // of the whole chain (outside the shape the terms draw), and never over another label.
         const off = new THREE.Vector3().crossVectors(d, view);

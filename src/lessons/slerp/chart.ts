@@ -3,6 +3,7 @@
  * SVG with labelled axes. A straight line means constant angular speed (slerp). `setData` rebuilds
  * the lines (keys changed); `setT` only moves the cursor and the dots.
  */
+import { setAttr, setText } from '../../ui/text';
 import type { ChartData, MethodPath } from './paths';
 import { METHOD_COLORS, METHOD_LABELS, METHODS, type Method } from './state';
 
@@ -162,13 +163,13 @@ export function createChart(): Chart {
       }
       for (const s of data.series) {
         const pts = s.points.map(([t, d]) => `${x(t).toFixed(1)},${y(d).toFixed(1)}`).join(' ');
-        polylines.get(s.method)!.setAttribute('points', pts);
+        setAttr(polylines.get(s.method)!, 'points', pts);
       }
       const ends = paths.map(
         (p) =>
           `${METHOD_LABELS[p.method]} ends at ${p.angleDeg[p.angleDeg.length - 1]!.toFixed(0)}°`,
       );
-      title.textContent = `Angle turned from q₀ against t, 0° to ${yMax}°. ${ends.join('; ')}.`;
+      setText(title, `Angle turned from q₀ against t, 0° to ${yMax}°. ${ends.join('; ')}.`);
       const euler = paths.find((p) => p.method === 'euler');
       const slerp = paths.find((p) => p.method === 'slerp');
       const parts = ['A straight line is a constant angular speed: only slerp has one.'];
@@ -180,7 +181,7 @@ export function createChart(): Chart {
       parts.push(
         'The lerp line lies on the nlerp line: normalising changes the length of q, not the orientation.',
       );
-      note.textContent = parts.join(' ');
+      setText(note, parts.join(' '));
     },
     setShown(next) {
       shown = next;

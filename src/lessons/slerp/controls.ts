@@ -6,6 +6,7 @@
  */
 import { negate, type Quat } from '../../math';
 import { createButton, createSelect, createSlider, createToggle } from '../../ui/controls';
+import { setAttr } from '../../ui/text';
 import { fmt, lerpNorm } from './equations';
 import { createKeyEditors } from './key-editors';
 import {
@@ -145,10 +146,7 @@ export function createControls(initial: SlerpState, actions: ControlActions): Sl
   });
   const syncPresets = (s: SlerpState): void => {
     for (const { preset, b } of presetButtons)
-      b.setAttribute(
-        'aria-pressed',
-        String(sameQuat(preset.q0, s.q0) && sameQuat(preset.q1, s.q1)),
-      );
+      setAttr(b, 'aria-pressed', String(sameQuat(preset.q0, s.q0) && sameQuat(preset.q1, s.q1)));
   };
 
   const readout = el('p', 'slerp-readout');

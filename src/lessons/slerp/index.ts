@@ -7,7 +7,7 @@
  */
 import { mountLessonText } from '../../ui/lesson-text';
 import { createLiveViews } from '../../ui/rest';
-import { setText } from '../../ui/text';
+import { setAttr, setText } from '../../ui/text';
 import type { LessonContext, MountedLesson } from '../types';
 import { createChart } from './chart';
 import { createControls, readoutText, T_STEP } from './controls';
@@ -127,8 +127,8 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     rebuild();
     scene.setShown(state.show);
     chart.setShown(state.show);
-    arcStatus.textContent = arcText(state);
-    arcStatus.dataset.long = String(takesLongArc(state));
+    setText(arcStatus, arcText(state));
+    setAttr(arcStatus, 'data-long', String(takesLongArc(state)));
     renderT();
     stage.requestRender();
   };
@@ -140,9 +140,13 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     controls.sync(state, patch, prev);
     if (patch.n !== undefined || patch.active !== undefined)
       matlab.update({ n: state.n, active: state.active });
-    if (Object.keys(patch).every((k) => k === 't')) {
+    const keys = Object.keys(patch);
+    if (keys.every((k) => k === 't')) {
       renderT();
       stage.requestRender();
+    } else if (keys.every((k) => k === 'n' || k === 'active')) {
+      // The MATLAB loop's settings change its listing and the text, not the keys, t or the figure.
+      text.update(state);
     } else {
       render();
     }

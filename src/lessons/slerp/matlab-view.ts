@@ -7,6 +7,7 @@
 import { replayPaperListing } from '../../math/matlab';
 import type { PaperListingReplay } from '../../math/matlab';
 import { createButton, createSlider, createToggle, minus } from '../../ui/controls';
+import { setAttr, setText } from '../../ui/text';
 import {
   buildTrace,
   listingLines,
@@ -248,7 +249,10 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
     });
   };
 
+  // The axes and the circle depend on the view only, not on the loop: drawn again when it turns.
+  let axesDrawn = false;
   const drawAxes = (): void => {
+    axesDrawn = true;
     axesG.replaceChildren();
     const L = 1.85;
     const axes = [
@@ -281,43 +285,73 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
     circleG.setAttribute('d', pts.join(' '));
   };
 
+  /** The shapes of one drawing, as tag and attributes, from `line`'s projection. */
+  type Shape = { tag: 'line' | 'circle'; attrs: Record<string, string> };
+  const lineShape = (v: readonly number[], attrs: Record<string, string>): Shape => {
+    const [x2, y2] = project(v[0]!, v[1]!, v[2]!);
+    return {
+      tag: 'line',
+      attrs: { x1: '0.00', y1: '0.00', x2: x2.toFixed(2), y2: y2.toFixed(2), ...attrs },
+    };
+  };
+
   const drawVectors = (count: number): void => {
-    vectorsG.replaceChildren();
     const vs = replay.vectors;
     const shownCount = Math.min(count, vs.length);
     const heavy = vs.length <= 12;
+    const shapes: Shape[] = [];
     for (let k = 0; k < shownCount; k++) {
       const v = vs[k]!;
       const f = vs.length > 1 ? k / (vs.length - 1) : 0;
       const endpoint = k === 0 || k === vs.length - 1;
       const color = mix(PRIMARY, RESULT, f);
-      vectorsG.append(
-        line([0, 0, 0], v, {
+      shapes.push(
+        lineShape(v, {
           stroke: color,
-          'stroke-width': endpoint || heavy ? 2.6 : 1.1,
+          'stroke-width': endpoint || heavy ? '2.6' : '1.1',
           'stroke-linecap': 'round',
           class: k === 0 ? 'mp-v mp-first' : k === vs.length - 1 ? 'mp-v mp-last' : 'mp-v',
         }),
       );
       if (endpoint || heavy || k === shownCount - 1) {
         const [tx, ty] = project(v[0]!, v[1]!, v[2]!);
-        vectorsG.append(svg('circle', { cx: tx.toFixed(1), cy: ty.toFixed(1), r: 3, fill: color }));
+        shapes.push({
+          tag: 'circle',
+          attrs: { cx: tx.toFixed(1), cy: ty.toFixed(1), r: '3', fill: color },
+        });
       }
     }
-    vectorsG.dataset.count = String(shownCount);
-    plot.dataset.vectors = String(shownCount);
+    // A step of the loop or a new `iterations` moves a few vectors: keep the nodes and change
+    // only what differs, instead of rebuilding the whole plot on every slider step.
+    const nodes = [...vectorsG.children];
+    shapes.forEach((shape, i) => {
+      const node = nodes[i];
+      if (!node || node.tagName !== shape.tag) {
+        const made = svg(shape.tag, shape.attrs);
+        if (node) node.replaceWith(made);
+        else vectorsG.append(made);
+        return;
+      }
+      for (const [k, v] of Object.entries(shape.attrs)) setAttr(node, k, v);
+    });
+    for (const extra of nodes.slice(shapes.length)) extra.remove();
+    setAttr(vectorsG, 'data-count', String(shownCount));
+    setAttr(plot, 'data-vectors', String(shownCount));
   };
 
   const renderListing = (): void => {
     const lines = listingLines({ iterations: state.n, active: state.active });
-    code.replaceChildren();
-    lineEls = lines.map((text, i) => {
-      const span = el('span', 'slerp-line');
-      span.dataset.line = String(i);
-      span.textContent = text === '' ? ' ' : text;
-      code.append(span);
-      return span;
-    });
+    // A new `iterations` changes one line of the listing: keep the others' nodes as they are.
+    if (lines.length !== lineEls.length) {
+      code.replaceChildren();
+      lineEls = lines.map((_, i) => {
+        const span = el('span', 'slerp-line');
+        span.dataset.line = String(i);
+        code.append(span);
+        return span;
+      });
+    }
+    lines.forEach((text, i) => setText(lineEls[i]!, text === '' ? ' ' : text));
   };
 
   const fmtVec = (v: readonly number[]) => matlabRow(v);
@@ -333,27 +367,29 @@ export function createMatlabView(options: MatlabViewOptions): MatlabView {
     const out: string[] = [];
     if (s.printedEul) out.push('>> quat2eul(q)', 'ans =', fmtVec(replay.eul), '');
     if (s.r >= 0) out.push(`r${s.i > 0 ? ` (i = ${s.i})` : ''} =`, fmtVec(replay.vectors[s.r]!));
-    output.textContent = out.join('\n');
+    setText(output, out.join('\n'));
     drawVectors(s.vectors);
     stepSlider.set(step);
     const f = replay.final;
-    plotTitle.textContent = `${s.vectors} vectors of the loop drawn from the origin. The last is (${f.map((c) => c.toFixed(3)).join(', ')}).`;
+    const title = `${s.vectors} vectors of the loop drawn from the origin. The last is (${f.map((c) => c.toFixed(3)).join(', ')}).`;
+    setText(plotTitle, title);
   };
 
   const renderAll = (): void => {
     replay = replayPaperListing(state.n, { active: state.active });
     trace = buildTrace(state.n);
-    stepSlider.input.max = String(trace.length - 1);
+    setAttr(stepSlider.input, 'max', String(trace.length - 1));
     step = trace.length - 1;
     renderListing();
-    drawAxes();
+    if (!axesDrawn) drawAxes();
     renderStep();
     const n = state.n;
-    figCaption.textContent = `${n} iteration${n === 1 ? '' : 's'} draw ${n + 1} vectors, from v = (1, 0.5, 1) (orange) to (${replay.final
+    const caption = `${n} iteration${n === 1 ? '' : 's'} draw ${n + 1} vectors, from v = (1, 0.5, 1) (orange) to (${replay.final
       .map((c) => minus(c.toFixed(2)))
       .join(
         ', ',
       )}) (green), ${state.active ? 'turned +90° about y by the active q r q*' : 'turned −90° about y by the passive quatrotate'}. Drag or use the arrow keys to turn the plot.`;
+    setText(figCaption, caption);
   };
 
   const run = (): void => {
