@@ -45,7 +45,7 @@
  * - Panels scrolled out of view defer their KaTeX work until the controls rest or they scroll in.
  */
 import type { EquationForm, EquationView } from '../equations';
-import { renderMathml, renderTex } from './katex';
+import { renderMathml, renderTex, renderTexHtml } from './katex';
 import { setAttr, setText } from './text';
 import {
   SLOT_ATTRIBUTE,
@@ -185,6 +185,8 @@ class MathArea {
   private cancelMath: (() => void) | null = null;
   /** When the last patch ran (performance.now()), for {@link whenRested}. */
   private lastPatch = -Infinity;
+  /** When the last full render without MathML ran, for {@link whenRested}. */
+  private lastRender = -Infinity;
   renders = 0;
 
   constructor(className: string) {
@@ -256,13 +258,27 @@ class MathArea {
       return;
     }
     this.dropPendingMath();
-    this.element.innerHTML = renderTex(next.marked);
+    // After the first render a new shape comes from an input (a step, a switch): draw it now and
+    // write its MathML when the controls rest, as a patch does, so the input lays out one tree.
+    const later = this.renders > 0;
+    this.element.innerHTML = later ? renderTexHtml(next.marked) : renderTex(next.marked);
     this.mayGrow = true;
     this.renders += 1;
     this.element.dataset.renders = String(this.renders);
     this.prepared = next;
     this.tex = tex;
     this.index(next);
+    if (later) {
+      this.mathStale = true;
+      this.lastRender = performance.now();
+      this.cancelMath ??= whenRested(
+        () => Math.max(this.lastPatch, this.lastRender),
+        () => {
+          this.cancelMath = null;
+          this.flush();
+        },
+      );
+    }
     this.checkScroll();
   }
 
@@ -614,7 +630,7 @@ class MathArea {
     // room of the widest they have been, so the equation holds still while it plays.
     this.lastPatch = now;
     this.cancelMath ??= whenRested(
-      () => this.lastPatch,
+      () => Math.max(this.lastPatch, this.lastRender),
       () => {
         this.cancelMath = null;
         this.flush();

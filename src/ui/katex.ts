@@ -16,6 +16,17 @@ export function renderTex(tex: string, options: { inline?: boolean } = {}): stri
   return katex.renderToString(tex, { ...BASE, displayMode: !options.inline });
 }
 
+/**
+ * KaTeX's HTML alone for `tex` (display style unless `inline`), with an empty `.katex-mathml`
+ * where the MathML goes: for a panel that draws a new shape at once and writes the screen-reader
+ * tree ({@link renderMathml}) when the controls rest.
+ */
+export function renderTexHtml(tex: string, options: { inline?: boolean } = {}): string {
+  return katex
+    .renderToString(tex, { ...BASE, output: 'html', displayMode: !options.inline })
+    .replace('<span class="katex">', '<span class="katex"><span class="katex-mathml"></span>');
+}
+
 /** Renders TeX into `element`, replacing its content. */
 export function renderTexInto(
   element: HTMLElement,
