@@ -1,7 +1,8 @@
 /**
  * Euler angles (§3 and §4.1 of Turner 2017) in scipy's convention, for all 24 sequences.
  */
-import type { EulerAngles, EulerSequence, Quat } from './types';
+import { fromAxisAngle, rotateVector } from './quat';
+import type { EulerAngles, EulerSequence, Mat3, Quat, Vec3 } from './types';
 
 /** All 24 sequences: the 12 intrinsic (uppercase) then the 12 extrinsic (lowercase). */
 export const EULER_SEQUENCES: readonly EulerSequence[] = Object.freeze([
@@ -232,4 +233,68 @@ export function toEuler(q: Quat, seq: EulerSequence): EulerAngles {
 export function gimbalLock(q: Quat, seq: EulerSequence): number {
   const { raw } = eulerCore(q, seq);
   return Math.min(raw, Math.PI - raw);
+}
+
+/** The three axes of `seq` as unit vectors in the order of its letters, and its kind. */
+export function sequenceAxes(seq: EulerSequence): {
+  readonly axes: readonly [Vec3, Vec3, Vec3];
+  readonly extrinsic: boolean;
+  readonly proper: boolean;
+} {
+  const p = parseSequence(seq);
+  const unit = (i: number): Vec3 => ({
+    x: i === 0 ? 1 : 0,
+    y: i === 1 ? 1 : 0,
+    z: i === 2 ? 1 : 0,
+  });
+  return {
+    axes: [unit(p.axes[0]), unit(p.axes[1]), unit(p.axes[2])],
+    extrinsic: p.extrinsic,
+    proper: p.proper,
+  };
+}
+
+/**
+ * The same rotation in the other convention: intrinsic `ABC` at angles `(a, b, c)` is extrinsic
+ * `cba` at `(c, b, a)`, and back. Exact: the angles are only reordered.
+ */
+export function otherConvention(
+  seq: EulerSequence,
+  angles: readonly [number, number, number] | readonly number[],
+): { seq: EulerSequence; angles: EulerAngles } {
+  const p = parseSequence(seq);
+  const reversed = `${seq[2]}${seq[1]}${seq[0]}`;
+  const other = (p.extrinsic ? reversed.toUpperCase() : reversed.toLowerCase()) as EulerSequence;
+  return { seq: other, angles: [angles[2] ?? 0, angles[1] ?? 0, angles[0] ?? 0] };
+}
+
+/**
+ * The map from the rates of the three Euler angles to the angular velocity it causes, at `angles`
+ * (radians) in `seq`, as a row-major 3×3 matrix: column k is the angular velocity (world frame,
+ * radians per radian) of a unit rate of angle k alone, that is the axis angle k turns about at
+ * this orientation.
+ *
+ * Intrinsic `ABC`: the columns are `e_A`, `R_A(a) e_B` and `R_A(a) R_B(b) e_C`. Extrinsic `abc`
+ * (`R = R_c R_b R_a`): `R_c(c) R_b(b) e_a`, `R_c(c) e_b` and `e_c`. Its rank is 3 away from gimbal
+ * lock and 2 at it, where two columns become parallel: one direction of turning is lost.
+ */
+export function eulerJacobian(
+  angles: readonly [number, number, number] | readonly number[],
+  seq: EulerSequence,
+): Mat3 {
+  const { axes, extrinsic } = sequenceAxes(seq);
+  const [a0, a1, a2] = [angles[0] ?? 0, angles[1] ?? 0, angles[2] ?? 0];
+  let c0: Vec3, c1: Vec3, c2: Vec3;
+  if (extrinsic) {
+    const outer = fromAxisAngle(axes[2], a2);
+    c2 = axes[2];
+    c1 = rotateVector(outer, axes[1]);
+    c0 = rotateVector(outer, rotateVector(fromAxisAngle(axes[1], a1), axes[0]));
+  } else {
+    const first = fromAxisAngle(axes[0], a0);
+    c0 = axes[0];
+    c1 = rotateVector(first, axes[1]);
+    c2 = rotateVector(first, rotateVector(fromAxisAngle(axes[1], a1), axes[2]));
+  }
+  return [c0.x, c1.x, c2.x, c0.y, c1.y, c2.y, c0.z, c1.z, c2.z];
 }

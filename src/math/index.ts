@@ -78,6 +78,8 @@ export {
   multiplyMatrices,
   transpose,
   determinant,
+  singularValues,
+  orthogonalityError,
   ORTHOGONALITY_TOLERANCE,
 } from './mat3';
 export type { Mat3Out } from './mat3';
@@ -85,6 +87,9 @@ export type { Mat3Out } from './mat3';
 export {
   fromEuler,
   toEuler,
+  sequenceAxes,
+  otherConvention,
+  eulerJacobian,
   gimbalLock,
   EULER_SEQUENCES,
   isEulerSequence,

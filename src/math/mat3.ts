@@ -172,6 +172,69 @@ export function determinant(m: ArrayLike<number>): number {
 }
 
 /**
+ * The singular values of `m`, largest first (all ≥ 0). The two larger come from the eigenvalues of
+ * the symmetric `mᵀm` (closed form, Smith 1961); the smallest is `|det m| / (σ₁ σ₂)`, because near a
+ * rank loss the smallest eigenvalue of `mᵀm` is σ₃², which rounding swamps below about 1e-8.
+ */
+export function singularValues(m: Mat3): [number, number, number] {
+  // A = mᵀm, symmetric.
+  const col = (j: number): [number, number, number] => [m[j]!, m[3 + j]!, m[6 + j]!];
+  const c = [col(0), col(1), col(2)];
+  const dotc = (i: number, j: number): number =>
+    c[i]![0] * c[j]![0] + c[i]![1] * c[j]![1] + c[i]![2] * c[j]![2];
+  const a00 = dotc(0, 0),
+    a11 = dotc(1, 1),
+    a22 = dotc(2, 2),
+    a01 = dotc(0, 1),
+    a02 = dotc(0, 2),
+    a12 = dotc(1, 2);
+  let l1: number, l2: number, l3: number;
+  const p1 = a01 * a01 + a02 * a02 + a12 * a12;
+  if (p1 === 0) {
+    [l1, l2, l3] = [a00, a11, a22].sort((x, y) => y - x) as [number, number, number];
+  } else {
+    const q = (a00 + a11 + a22) / 3;
+    const p2 = (a00 - q) ** 2 + (a11 - q) ** 2 + (a22 - q) ** 2 + 2 * p1;
+    const p = Math.sqrt(p2 / 6);
+    const b = [
+      (a00 - q) / p,
+      a01 / p,
+      a02 / p,
+      a01 / p,
+      (a11 - q) / p,
+      a12 / p,
+      a02 / p,
+      a12 / p,
+      (a22 - q) / p,
+    ];
+    const r = Math.min(1, Math.max(-1, determinant(b) / 2));
+    const phi = Math.acos(r) / 3;
+    l1 = q + 2 * p * Math.cos(phi);
+    l3 = q + 2 * p * Math.cos(phi + (2 * Math.PI) / 3);
+    l2 = 3 * q - l1 - l3;
+  }
+  const s1 = Math.sqrt(Math.max(0, l1));
+  const s2 = Math.sqrt(Math.max(0, l2));
+  const s3 = s1 * s2 > 0 ? Math.abs(determinant(m)) / (s1 * s2) : Math.sqrt(Math.max(0, l3));
+  return [s1, s2, Math.min(s2, s3)];
+}
+
+/**
+ * How far `m` is from orthogonal: the largest entry of `|mᵀm − I|` (0 for a rotation or a
+ * reflection). Typed matrices rounded to 4 decimals sit near 1e-4.
+ */
+export function orthogonalityError(m: Mat3 | readonly number[]): number {
+  let err = 0;
+  for (let i = 0; i < 3; i++) {
+    for (let j = 0; j < 3; j++) {
+      const g = m[i]! * m[j]! + m[3 + i]! * m[3 + j]! + m[6 + i]! * m[6 + j]!;
+      err = Math.max(err, Math.abs(g - (i === j ? 1 : 0)));
+    }
+  }
+  return err;
+}
+
+/**
  * How far a matrix may be from orthogonal (after removing a uniform scale) and still be accepted
  * by {@link fromMatrix}: `max |NᵀN - I|` entrywise, with `N = M / det(M)^(1/3)`.
  */
