@@ -277,8 +277,8 @@ export interface Stepper {
   readonly element: HTMLElement;
   readonly previous: HTMLButtonElement;
   readonly next: HTMLButtonElement;
-  /** Shows step `step` of `total`, counted as `noun` ("Line", "Step"). */
-  set(step: number, total: number, noun?: string): void;
+  /** Shows step `step` of `total`, counted as `noun` ("Line", "Step"), the first being `first`. */
+  set(step: number, total: number, noun?: string, first?: number): void;
 }
 
 /**
@@ -302,12 +302,12 @@ export function createStepper(onStep: (delta: -1 | 1) => void, className = ''): 
     element,
     previous,
     next,
-    set(step, total, noun = 'Step') {
+    set(step, total, noun = 'Step', start = 1) {
       const text = `${noun} ${step} of ${total}`;
       if (count.textContent !== text) count.textContent = text;
       // aria-disabled, not disabled: a disabled button drops the keyboard focus on the last step.
       // Written only on a change: lessons call this on every update, a slider's too.
-      const first = String(step <= 1);
+      const first = String(step <= start);
       const last = String(step >= total);
       if (previous.getAttribute('aria-disabled') !== first)
         previous.setAttribute('aria-disabled', first);
@@ -354,7 +354,7 @@ export function createSelect<T extends string>(options: SelectOptions<T>): Selec
     element,
     select,
     set(value) {
-      select.value = value;
+      if (select.value !== value) select.value = value;
     },
     get value() {
       return select.value as T;

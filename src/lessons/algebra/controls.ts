@@ -7,9 +7,9 @@ import type { Quat } from '../../math';
 import { createSlider, type Slider } from '../../ui/controls';
 import { createQuatField, type QuatField } from '../../ui/quat-field';
 import { QUAT_PART_LIMIT } from '../../ui/url-state';
+import { setAttr } from '../../ui/text';
 import { COLORS } from './scene';
 import { PRESETS, type AlgebraState } from './state';
-import { setAttr } from '../../ui/text';
 
 /** The control a change came from: its own display is left alone. */
 export type ChangeSource = 'q' | 'r' | 's' | 'slider';

@@ -13,9 +13,9 @@ import { createArrow } from '../../render/arrow';
 import { AXIS_COLORS, createLabel } from '../../render/axes';
 import type { Stage } from '../../render/stage';
 import { createSignedBar } from '../../ui/signed-bar';
+import { setHidden, setText } from '../../ui/text';
 import { UNIT, cellParts, commutator, type AlgebraState, type Cell } from './state';
 import { unitName } from './table';
-import { setHidden, setText } from '../../ui/text';
 
 export const COLORS = { q: '#E69F00', r: '#0072B2', qr: '#009E73', rq: '#D55E00' } as const;
 

@@ -6,8 +6,8 @@
  */
 import { multiply } from '../../math';
 import type { Quat } from '../../math';
-import { CELLS, Q8, UNIT, type Cell } from './state';
 import { setAttr, setText } from '../../ui/text';
+import { CELLS, Q8, UNIT, type Cell } from './state';
 
 const NAMES = ['1', 'i', 'j', 'k'] as const;
 type Name = (typeof NAMES)[number];

@@ -10,8 +10,8 @@ import {
   type Slider,
   type Toggle,
 } from '../../ui/controls';
-import { DEG, LOCKED_BELOW, NEAR_BELOW, type GimbalState } from './state';
 import { setText } from '../../ui/text';
+import { DEG, LOCKED_BELOW, NEAR_BELOW, type GimbalState } from './state';
 
 export const degreesText = (v: number, digits = 1): string =>
   `${Number(v.toFixed(digits))}°`.replace(/^-/, '\u2212');

@@ -5,9 +5,9 @@
  * curves: −r sits 360° further on, at the same point of the vector's curve.
  */
 import { formatPlain } from '../../equations';
+import { setAttr, setText } from '../../ui/text';
 import { COLORS } from './scene';
 import type { ProofState } from './state';
-import { setAttr, setText } from '../../ui/text';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 340;

@@ -5,9 +5,9 @@
 import { formatPlain, quatPlain } from '../../equations';
 import type { Vec3 } from '../../math';
 import { renderTex } from '../../ui/katex';
+import { setText } from '../../ui/text';
 import { measuredTurn } from './equations';
 import { COLORS } from './scene';
-import { setText } from '../../ui/text';
 import { applyR, caseVector, measuredTurnDegrees, rotor, turnOf, type ProofState } from './state';
 
 export interface ProofReadout {
