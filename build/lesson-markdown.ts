@@ -1,7 +1,7 @@
 /**
  * Lesson Markdown, compiled at build time: `src/lessons/<id>/lesson.md` to the reading column's
  * HTML, with every formula already rendered by KaTeX and the live parts as placeholders that the
- * lesson's code fills. The toolchain is unified: remark-math for `$…$` and `$$…$$`,
+ * lesson's code fills. The toolchain is unified: remark-gfm for tables, remark-math for `$…$` and `$$…$$`,
  * remark-directive for the generic directives (`::panels{build=x}`, `::controls{id=x}`,
  * `::figure{id=x}`, `:live[x]`), rehype-katex for the formulas.
  *
@@ -15,6 +15,7 @@ import type { Node as MdNode, Parent as MdParent, PhrasingContent, Root as MdRoo
 import rehypeKatex from 'rehype-katex';
 import rehypeStringify from 'rehype-stringify';
 import remarkDirective from 'remark-directive';
+import remarkGfm from 'remark-gfm';
 import remarkMath from 'remark-math';
 import remarkParse from 'remark-parse';
 import remarkRehype from 'remark-rehype';
@@ -351,6 +352,8 @@ export async function compileLessonMarkdown(
 
   const processor = unified()
     .use(remarkParse)
+    // Tables (GFM), for comparisons such as §3.3's; `~` stays a tilde, not a strikethrough.
+    .use(remarkGfm, { singleTilde: false })
     .use(remarkMath)
     .use(remarkDirective)
     .use(directives)

@@ -56,6 +56,7 @@ export {
   type Axis,
 } from './matrices';
 export { eq5, eq6, shortestSlerp, takesLongArc } from './slerp';
+export { LOCK_MARGIN_DEG, isLocked, lockedAnglesText } from './euler';
 export {
   ERRATA,
   LESSON_PARAMS,

@@ -70,7 +70,7 @@ export const lessons: readonly LessonEntry[] = [
     title: 'Euler angles and rotation matrices',
     section: '§3',
     summary:
-      'Turn three Euler angles and watch the rotation matrix R = R_z R_y R_x build up, then compare it with the same rotation as a quaternion.',
+      'Turn an airplane by three Euler angles, one turn at a time, about moving or fixed axes, and watch the rotation matrix build up; then compare it with the same rotation as a quaternion.',
     preview: svg(
       `<path d="M42 14 L34 14 L34 86 L42 86 M118 14 L126 14 L126 86 L118 86" stroke="#555" stroke-width="2.5"/>` +
         [0, 1, 2]

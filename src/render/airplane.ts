@@ -4,15 +4,30 @@
  */
 import * as THREE from 'three';
 
-/** An airplane of boxes along +x (nose), wings along y, fin up along +z: about 1.4 units long. */
+/**
+ * An airplane of boxes along +x (nose), wings along y, fin up along +z: about 1.4 units long.
+ * A `ghost` is one see-through colour, for a second orientation beside the model.
+ */
 export function createAirplane(
   track: <T extends { dispose(): void }>(r: T) => T,
   color: THREE.ColorRepresentation = '#E69F00',
+  ghost?: { readonly opacity: number },
 ): THREE.Group {
   const group = new THREE.Group();
-  group.name = 'airplane';
+  group.name = ghost ? 'airplane-ghost' : 'airplane';
+  const see = ghost
+    ? { transparent: true, opacity: ghost.opacity, depthWrite: false }
+    : ({} as THREE.MeshStandardMaterialParameters);
   const mat = (c: THREE.ColorRepresentation, extra: THREE.MeshStandardMaterialParameters = {}) =>
-    track(new THREE.MeshStandardMaterial({ color: c, roughness: 0.5, metalness: 0.05, ...extra }));
+    track(
+      new THREE.MeshStandardMaterial({
+        color: ghost ? color : c,
+        roughness: 0.5,
+        metalness: 0.05,
+        ...extra,
+        ...see,
+      }),
+    );
   const body = mat(color);
   const dark = mat('#b87c00');
   const wing = mat('#f2c45a');

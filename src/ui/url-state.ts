@@ -141,6 +141,10 @@ export function enumParam<const T extends string>(
     default: defaultValue,
     expects: `one of ${values.join(', ')}`,
     parse(raw) {
+      // An exact match first: where case matters (scipy's `XYZ` intrinsic, `xyz` extrinsic) it
+      // decides; otherwise any case will do.
+      const exact = values.find((v) => v === raw.trim());
+      if (exact !== undefined) return exact;
       const text = raw.trim().toLowerCase();
       return values.find((v) => v.toLowerCase() === text);
     },

@@ -35,7 +35,7 @@ test.describe('lesson euler-matrices', () => {
   test('draws the airplane with the math module’s matrix for each sequence', async ({ page }) => {
     await openLesson(page, 'euler-matrices', { query: 'phi=30&theta2=50&psi=70' });
     expectMatrix(await drawnMatrix(page), reference([30, 50, 70], 'ZXZ'));
-    await page.getByLabel('Euler sequence (intrinsic)').selectOption('XYZ');
+    await page.getByLabel('Order of the three turns').selectOption('XYZ');
     await expect(page.locator('.lesson-controls label', { hasText: 'α about x' })).toBeVisible();
     expectMatrix(await drawnMatrix(page), reference([30, 50, 70], 'XYZ'));
     const first = page.locator('.lesson-controls input[type="range"]').first();
@@ -111,6 +111,139 @@ test.describe('lesson euler-matrices', () => {
     await page.getByRole('button', { name: 'Use the airplane’s rotation' }).click();
     await expect(page.getByLabel('Axis β')).toHaveValue('0, 0, 1');
     await expect(page.getByRole('slider', { name: 'Angle α', exact: true })).toHaveValue('90');
+  });
+
+  test('offers all 12 orders, the paper’s ZXZ and XYZ first', async ({ page }) => {
+    await openLesson(page, 'euler-matrices');
+    const options = await page
+      .getByLabel('Order of the three turns')
+      .locator('option')
+      .evaluateAll((els) => els.map((el) => (el as HTMLOptionElement).value));
+    expect(options).toHaveLength(12);
+    expect(options.slice(0, 2)).toEqual(['ZXZ', 'XYZ']);
+    expect(new Set(options).size).toBe(12);
+  });
+
+  test('switching to extrinsic keeps the airplane still, rewrites the angles and says zyx in the link', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'seq=XYZ&phi=30&theta2=50&psi=70' });
+    const before = await drawnMatrix(page);
+    await page.getByLabel('Turn about').selectOption('extrinsic');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('seq=xyz');
+    await expect(
+      page.locator('.lesson-controls label', { hasText: 'α about fixed x' }),
+    ).toBeVisible();
+    // The same orientation, to the 0.01° the link keeps.
+    expectMatrix(await drawnMatrix(page), before, 5e-4);
+    const first = page.locator('.lesson-controls input[type="range"]').first();
+    expect(Number(await first.inputValue())).not.toBe(30);
+    // The identity panel holds for the new reading.
+    const panel = page.locator('[data-eq="convention"]');
+    await expect(panel.locator('.eqp-check')).toContainText('✓ holds');
+    await expect(panel).toContainText('xyz');
+  });
+
+  test('passive turns the frame and not the airplane, and the matrix beside it is Rᵀ', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'phi=30&theta2=50&psi=70' });
+    await page.getByLabel('What turns').selectOption('passive');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('passive=1');
+    expectMatrix(await drawnMatrix(page), [1, 0, 0, 0, 1, 0, 0, 0, 1], 1e-9);
+    const key = page.locator('.lesson-keypanels [data-eq="key-r"]');
+    await expect(key).toContainText('passive');
+    await expect(key.locator('.eqp-check')).toContainText('✓ holds');
+  });
+
+  test('Next turn makes the turns one at a time, and the link keeps the step', async ({ page }) => {
+    await openLesson(page, 'euler-matrices', { query: 'phi=30&theta2=50&psi=70&step=0' });
+    expectMatrix(await drawnMatrix(page), [1, 0, 0, 0, 1, 0, 0, 0, 1], 1e-9);
+    await expect(page.locator('.euler-turns .stepper-count')).toHaveText('Turns made: 0 of 3');
+    await page.getByRole('button', { name: 'Next turn →' }).click();
+    expectMatrix(await drawnMatrix(page), reference([30, 0, 0], 'ZXZ'));
+    await page.getByRole('button', { name: 'Next turn →' }).click();
+    expectMatrix(await drawnMatrix(page), reference([30, 50, 0], 'ZXZ'));
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('step=2');
+    await expect(page.locator('.scene-label.turn-axis-label')).toContainText('turn 3: ψ about z″');
+    await page.getByRole('button', { name: 'Next turn →' }).click();
+    expectMatrix(await drawnMatrix(page), reference([30, 50, 70], 'ZXZ'));
+  });
+
+  test('playing the three turns ends on the whole rotation, at once under reduced motion too', async ({
+    browser,
+  }) => {
+    const context = await browser.newContext({ reducedMotion: 'reduce' });
+    const page = await context.newPage();
+    await openLesson(page, 'euler-matrices', { query: 'phi=30&theta2=50&psi=70' });
+    await page.getByRole('button', { name: '▶ Play the three turns' }).click();
+    await expect(page.locator('.euler-turns .stepper-count')).toHaveText('Turns made: 1 of 3');
+    await expect(page.locator('.euler-turns .stepper-count')).toHaveText('Turns made: 3 of 3', {
+      timeout: 5000,
+    });
+    expectMatrix(await drawnMatrix(page), reference([30, 50, 70], 'ZXZ'));
+    await context.close();
+  });
+
+  test('swapping the first two turns shows both matrices, their difference and a second airplane', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'phi=30&theta2=50&psi=70' });
+    await page.getByRole('button', { name: 'Swap the first two turns' }).click();
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('swap=1');
+    const order = page.locator('[data-eq="order"]');
+    await expect(order.locator('.eqp-check')).toContainText('✓ holds');
+    await expect(order).toContainText('away from where it was');
+    await expect(page.locator('.scene-label.ghost-plane-label')).toContainText(
+      'first two turns swapped',
+    );
+  });
+
+  test('moving the §3.1 θ turns a ghost airplane by R_z(θ), and another matrix can be picked', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices');
+    const label = page.locator('.scene-label.ghost-plane-label', { hasText: 'R' });
+    await expect(label).toBeHidden();
+    const slider = page.getByRole('slider', { name: 'θ, the angle of each one-axis matrix' });
+    await slider.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(label).toHaveText('Rz(θ), θ = 31°');
+    await page.getByLabel('Ghost in the figure').selectOption('x');
+    await expect(label).toHaveText('Rx(θ), θ = 31°');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('focus=x');
+  });
+
+  test('a typed matrix or quaternion sets the angles, and one that is not a rotation says why', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'seq=XYZ' });
+    await page.getByText('Type a rotation matrix or a quaternion').click();
+    const field = page.getByLabel('Matrix (9 numbers, row by row) or quaternion (w, x, y, z)');
+    await field.fill('0 -1 0, 1 0 0, 0 0 1');
+    await field.press('Enter');
+    expectMatrix(await drawnMatrix(page), [0, -1, 0, 1, 0, 0, 0, 0, 1], 1e-6);
+    await expect(page.locator('.euler-typed-note')).toContainText('γ = 90°');
+    await field.fill('1 0 0, 0 1 0, 0 0 -1');
+    await field.press('Enter');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('.control-rotation .control-error')).toContainText('det R = −1.000');
+    // The airplane keeps the last rotation that was one.
+    expectMatrix(await drawnMatrix(page), [0, -1, 0, 1, 0, 0, 0, 0, 1], 1e-6);
+    await field.fill('0.7071, 0, 0.7071, 0');
+    await field.press('Enter');
+    await expect(field).not.toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('.euler-typed-note')).toContainText('gimbal lock');
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+
+  test('§3.3’s table links go to their live panel on the page and keep the angles', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'phi=11&theta2=22&psi=33' });
+    await page.getByRole('link', { name: 'R Rᵀ = I, live' }).click();
+    await expect(page.locator('[data-eq="s33-inverse"]')).toBeFocused();
+    expectMatrix(await drawnMatrix(page), reference([11, 22, 33], 'ZXZ'));
   });
 });
 

@@ -172,14 +172,23 @@ for (const [index, lesson] of LESSONS.entries()) {
       await openLesson(page, lesson.id);
       const slider = page.locator('.lesson-controls input[type="range"]').first();
       await expect(slider).toHaveCount(1);
-      // Tab from the top of the page until the slider has focus: it is in the tab order.
+      // From the top of the page, a few Tabs reach "Skip to the controls", past the reading
+      // column; from there a few more reach the slider: it is in the tab order, and near.
       await page.locator('body').focus();
-      let reached = false;
-      for (let i = 0; i < 60 && !reached; i += 1) {
+      const skip = page.getByRole('link', { name: 'Skip to the controls' });
+      let onSkip = false;
+      for (let i = 0; i < 10 && !onSkip; i += 1) {
+        await page.keyboard.press('Tab');
+        onSkip = await skip.evaluate((el) => el === document.activeElement);
+      }
+      expect(onSkip, 'the skip link is among the first ten Tab stops').toBe(true);
+      await page.keyboard.press('Enter');
+      let reached = await slider.evaluate((el) => el === document.activeElement);
+      for (let i = 0; i < 10 && !reached; i += 1) {
         await page.keyboard.press('Tab');
         reached = await slider.evaluate((el) => el === document.activeElement);
       }
-      expect(reached, 'the first slider is reachable with Tab').toBe(true);
+      expect(reached, 'the first slider is a few Tabs past the skip link').toBe(true);
       const before = await slider.inputValue();
       await page.keyboard.press('ArrowRight');
       await page.keyboard.press('ArrowRight');

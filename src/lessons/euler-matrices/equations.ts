@@ -6,6 +6,8 @@
  * check that compares the formula with the math module and can fail.
  */
 import {
+  formatPlain,
+  num,
   angleTex,
   axisAngleQuat,
   axisMatrix,
@@ -28,21 +30,35 @@ import {
   rzMatrix,
 } from '../../equations/forms';
 import {
+  angleBetweenRotations,
   conjugate,
   fromAxisAngle,
   fromEuler,
   fromMatrix,
   length,
+  multiply,
   multiplyMatrices,
   negate,
   normalize3,
+  otherConvention,
+  rotateVector,
   toEuler,
   toMatrix,
   transpose,
   vectorPart,
 } from '../../math';
 import type { EulerAngles, Mat3, Quat, Vec3 } from '../../math';
-import { DEG, anglesOf, rotationOf, type EulerState, type Sequence } from './state';
+import {
+  DEG,
+  angleNames,
+  anglesOf,
+  isExtrinsic,
+  orderOf,
+  rotationOf,
+  swappedRotation,
+  type EulerState,
+  type Sequence,
+} from './state';
 
 const T = String.raw;
 const IDENTITY: Mat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
@@ -361,47 +377,205 @@ export function comparisonPanels(s: EulerState): EquationView[] {
 // Key panel (beside the scene, and alone in embed mode)
 // -------------------------------------------------------------------------------------------
 
-const LETTERS: Readonly<
-  Record<Sequence, readonly ['x' | 'y' | 'z', 'x' | 'y' | 'z', 'x' | 'y' | 'z']>
-> = {
-  ZXZ: ['z', 'x', 'z'],
-  XYZ: ['x', 'y', 'z'],
-  ZYX: ['z', 'y', 'x'],
-};
+type Letter = 'x' | 'y' | 'z';
 
-const TEX_NAMES: Readonly<Record<Sequence, readonly [string, string, string]>> = {
-  ZXZ: [T`\phi`, T`\theta`, T`\psi`],
-  XYZ: [T`\alpha`, T`\beta`, T`\gamma`],
-  ZYX: [T`\psi`, T`\theta`, T`\phi`],
+/** The letters of a sequence, lowercase, in the order of its angles. */
+const lettersOf = (seq: Sequence): [Letter, Letter, Letter] =>
+  orderOf(seq).toLowerCase().split('') as [Letter, Letter, Letter];
+
+const TEX_GREEK: Readonly<Record<string, string>> = {
+  φ: T`\phi`,
+  θ: T`\theta`,
+  ψ: T`\psi`,
+  α: T`\alpha`,
+  β: T`\beta`,
+  γ: T`\gamma`,
 };
+const texNames = (seq: Sequence): [string, string, string] =>
+  angleNames(seq).map((n) => TEX_GREEK[n] ?? n) as [string, string, string];
 
 /**
- * The model's matrix for any offered sequence: intrinsic `ABC` is `R_A(a) R_B(b) R_C(c)`, multiplied
- * out from the paper's matrices and compared with the math module's `toMatrix(fromEuler(·, seq))`.
+ * The matrix product of a sequence, from the paper's one-axis matrices: intrinsic `ABC` is
+ * `R_A(a) R_B(b) R_C(c)` (each later turn about a moved axis multiplies on the right), extrinsic
+ * `abc` is `R_c(c) R_b(b) R_a(a)` (each later turn about a fixed axis multiplies on the left).
+ */
+export function sequenceMatrix(seq: Sequence, angles: readonly [number, number, number]): Mat3 {
+  const [a, b, c] = lettersOf(seq);
+  const [ra, rb, rc] = [
+    axisMatrixOf(a, angles[0]),
+    axisMatrixOf(b, angles[1]),
+    axisMatrixOf(c, angles[2]),
+  ];
+  return isExtrinsic(seq)
+    ? multiplyMatrices(multiplyMatrices(rc, rb), ra)
+    : multiplyMatrices(multiplyMatrices(ra, rb), rc);
+}
+
+/** `R_x(\phi)\,R_z(\psi)…` in the order the product is written for `seq`. */
+function productTex(seq: Sequence, symbol: 'R' | '\\mathbf{q}'): string {
+  const letters = lettersOf(seq);
+  const names = texNames(seq);
+  const factors = [0, 1, 2].map((i) => `${symbol}_${letters[i]}(${names[i]})`);
+  return (isExtrinsic(seq) ? factors.reverse() : factors).join(T`\,`);
+}
+
+/** `R_z(φ) R_x(θ) R_z(ψ)` as plain text, in the order the product is written. */
+function plainProduct(seq: Sequence): string {
+  const letters = lettersOf(seq);
+  const names = angleNames(seq);
+  const factors = [0, 1, 2].map((i) => `R${letters[i]}(${names[i]})`);
+  return (isExtrinsic(seq) ? factors.reverse() : factors).join(' ');
+}
+
+/**
+ * The model's matrix for any of the 24 sequences, multiplied out from the paper's matrices and
+ * compared with the math module's `toMatrix(fromEuler(·, seq))`. Passive, the frame turns
+ * instead of the airplane, and the matrix that maps coordinates is the transpose (§3.2's x₁, x₂, x₃).
  */
 export function modelMatrix(
   seq: Sequence,
   angles: readonly [number, number, number],
   q: Quat = fromEuler(angles, seq),
+  passive = false,
 ): EquationView {
-  const [a, b, c] = LETTERS[seq];
-  const [na, nb, nc] = TEX_NAMES[seq];
-  const product = multiplyMatrices(
-    multiplyMatrices(axisMatrixOf(a, angles[0]), axisMatrixOf(b, angles[1])),
-    axisMatrixOf(c, angles[2]),
-  );
+  const product = sequenceMatrix(seq, angles);
+  const kind = isExtrinsic(seq) ? 'extrinsic (fixed axes)' : 'intrinsic (moving axes)';
+  if (passive) {
+    const Rt = transpose(product);
+    return {
+      id: 'key-r',
+      label: `${seq}, passive`,
+      title: `The frame’s rotation, ${kind}`,
+      symbolic: T`\begin{aligned} R &= ${productTex(seq, 'R')} \\ \mathbf{x}_\text{frame} &= R^{\mathsf{T}}\,\mathbf{x} \end{aligned}`,
+      substituted: T`\begin{aligned} R^{\mathsf{T}} &= ${matTex(Rt)} \\ \mathbf{q}^* &= ${quatTex(conjugate(q))} \end{aligned}`,
+      check: checkResidual(matDistance(Rt, toMatrix(conjugate(q)))),
+      notes: [
+        'Passive: the airplane stays and the frame turns by R, so the airplane’s coordinates in the turned frame are Rᵀ times the old ones: the same numbers, transposed.',
+      ],
+    };
+  }
   return {
     id: 'key-r',
     label: seq,
-    title: 'The airplane’s rotation',
-    symbolic: T`\begin{aligned} R &= R_${a}(${na})\,R_${b}(${nb})\,R_${c}(${nc}) \\ \mathbf{q} &= \mathbf{q}_${a}(${na})\,\mathbf{q}_${b}(${nb})\,\mathbf{q}_${c}(${nc}) \end{aligned}`,
+    title: `The airplane’s rotation, ${kind}`,
+    symbolic: T`\begin{aligned} R &= ${productTex(seq, 'R')} \\ \mathbf{q} &= ${productTex(seq, '\\mathbf{q}')} \end{aligned}`,
     substituted: T`\begin{aligned} R &= ${matTex(product)} \\ \mathbf{q} &= ${quatTex(q)} \end{aligned}`,
     check: checkResidual(matDistance(product, toMatrix(q))),
   };
 }
 
+/**
+ * The turns made one after another about the axes as they are at each moment: intrinsic, each
+ * about the axis the earlier turns have moved (`R_1 e_B`, then `R_2 R_1 e_C`); extrinsic, each
+ * about its fixed world axis. Every turn is applied on the left, about a world-frame axis, so
+ * this does not use the products the math module is checked against.
+ */
+export function turnByTurn(seq: Sequence, angles: readonly [number, number, number]): Quat {
+  const axes = lettersOf(seq).map((l) => ({
+    x: l === 'x' ? 1 : 0,
+    y: l === 'y' ? 1 : 0,
+    z: l === 'z' ? 1 : 0,
+  }));
+  let q: Quat = { w: 1, x: 0, y: 0, z: 0 };
+  for (let i = 0; i < 3; i++) {
+    const axis = isExtrinsic(seq) ? axes[i]! : rotateVector(q, axes[i]!);
+    q = multiply(fromAxisAngle(axis, angles[i]!), q);
+  }
+  return q;
+}
+
+/**
+ * Intrinsic `ABC(a, b, c)` is extrinsic `cba(c, b, a)`: the same rotation, with the turns read in
+ * the other order. Both sides are turned one turn at a time about their own axes and compared.
+ */
+export function conventionView(
+  seq: Sequence,
+  angles: readonly [number, number, number],
+): EquationView {
+  const other = otherConvention(seq, angles);
+  const here = turnByTurn(seq, angles);
+  const there = turnByTurn(other.seq as Sequence, other.angles);
+  const names = texNames(seq);
+  const otherNames = [names[2], names[1], names[0]];
+  const side = (s: string, n: readonly string[]) => T`\text{${s}}(${n.join(', ')})`;
+  const intrinsicFirst = !isExtrinsic(seq);
+  return {
+    id: 'convention',
+    label: 'Intrinsic = extrinsic reversed',
+    title: intrinsicFirst
+      ? 'Turning about the moving axes is turning about the fixed axes in reverse'
+      : 'Turning about the fixed axes is turning about the moving axes in reverse',
+    symbolic: T`${side(seq, names)} = ${side(other.seq, otherNames)}`,
+    substituted: T`\begin{aligned} \mathbf{q} &= ${side(
+      seq,
+      angles.map((a) => angleTex(a)),
+    )} \\ &= ${quatTex(here)} \\ \mathbf{q}' &= ${side(
+      other.seq,
+      other.angles.map((a) => angleTex(a)),
+    )} \\ &= ${quatTex(there)} \end{aligned}`,
+    check: checkResidual(rotationDistance(here, there)),
+    notes: [
+      intrinsicFirst
+        ? `Here each turn is about an axis the earlier turns moved; on the right, each is about a world axis, last letter first. Both multiply out to ${plainProduct(seq)}.`
+        : `Here each turn is about a world axis; on the right, each is about an axis the earlier turns moved, last letter first. Both multiply out to ${plainProduct(seq)}.`,
+    ],
+  };
+}
+
+/**
+ * Order matters: the rotation with its first two turns swapped, both matrices and their
+ * difference. The check compares each matrix product with the math module's quaternion.
+ */
+export function orderView(s: EulerState): EquationView {
+  const angles = anglesOf(s);
+  const [a, b, c] = lettersOf(s.seq);
+  const [na, nb, nc] = texNames(s.seq);
+  const [ra, rb, rc] = [
+    axisMatrixOf(a, angles[0]),
+    axisMatrixOf(b, angles[1]),
+    axisMatrixOf(c, angles[2]),
+  ];
+  const extrinsic = isExtrinsic(s.seq);
+  const R = sequenceMatrix(s.seq, angles);
+  const swapped = extrinsic
+    ? multiplyMatrices(multiplyMatrices(rc, ra), rb)
+    : multiplyMatrices(multiplyMatrices(rb, ra), rc);
+  const diff = R.map((v, i) => v - swapped[i]!) as unknown as Mat3;
+  const norm = Math.sqrt(diff.reduce((sum, v) => sum + v * v, 0));
+  const turned = angleBetweenRotations(rotationOf(s), swappedRotation(s));
+  const first = extrinsic
+    ? T`R_${c}(${nc})\,R_${b}(${nb})\,R_${a}(${na})`
+    : T`R_${a}(${na})\,R_${b}(${nb})\,R_${c}(${nc})`;
+  const second = extrinsic
+    ? T`R_${c}(${nc})\,R_${a}(${na})\,R_${b}(${nb})`
+    : T`R_${b}(${nb})\,R_${a}(${na})\,R_${c}(${nc})`;
+  return {
+    id: 'order',
+    label: 'Order matters',
+    title: `R′: the first two turns swapped, ${b} first, then ${a}`,
+    symbolic: T`\begin{aligned} R &= ${first} \\ R' &= ${second} \end{aligned}`,
+    substituted: T`\begin{aligned} R &= ${matTex(R)} \\ R' &= ${matTex(swapped)} \\ \lVert R - R' \rVert &= ${num(norm, 3)} \end{aligned}`,
+    check: checkResidual(
+      Math.max(
+        matDistance(R, toMatrix(rotationOf(s))),
+        matDistance(swapped, toMatrix(swappedRotation(s))),
+      ),
+    ),
+    notes: [
+      norm < 1e-9
+        ? 'Here the two turns commute: one of them is zero, or they share an axis. Move both first angles to see the order matter.'
+        : `Swapping them leaves the airplane ${formatPlain((turned * 180) / Math.PI)}° away from where it was (the ghost).`,
+    ],
+  };
+}
+
 export function keyPanels(s: EulerState): EquationView[] {
-  return [modelMatrix(s.seq, anglesOf(s))];
+  return [modelMatrix(s.seq, anglesOf(s), rotationOf(s), s.passive)];
+}
+
+/** The convention panels: the identity between intrinsic and extrinsic, and the swapped order. */
+export function conventionPanels(s: EulerState): EquationView[] {
+  return [conventionView(s.seq, anglesOf(s)), orderView(s)];
 }
 
 /** Every panel the lesson shows, in order (for tests). */
@@ -409,6 +583,7 @@ export function allPanels(s: EulerState): EquationView[] {
   return [
     ...axisPanels(s),
     ...axisAnglePanels(s),
+    ...conventionPanels(s),
     ...properEulerPanels(s),
     ...comparisonPanels(s),
     ...keyPanels(s),

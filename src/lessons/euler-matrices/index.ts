@@ -7,6 +7,7 @@
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { mountLessonText } from '../../ui/lesson-text';
 import type { LessonContext, MountedLesson } from '../types';
+import { setText } from '../../ui/text';
 import {
   createAxisAngleControls,
   createMatricesControls,
@@ -19,12 +20,12 @@ import { drawExample180 } from './example';
 import { parts } from './parts';
 import { stageDescription, statusText } from './readout';
 import { createEulerScene } from './scene';
-import { appliedOf, schema, type EulerState } from './state';
+import { figureOf } from './figure';
+import { STEP_MAX, appliedOf, schema, type EulerState } from './state';
 import './style.css';
-import { setText } from '../../ui/text';
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
-  const { stage, slots, url } = context;
+  const { stage, slots, url, reducedMotion } = context;
   let state: EulerState = url.read(schema);
 
   stage.setView([4.4, 2.9, 2.4]);
@@ -57,18 +58,90 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   };
   e7Link?.addEventListener('click', openE7);
 
+  // §3.3's table links to the live panels on this page: go there and keep the angles (the href,
+  // for a new tab, opens the lesson at that panel with the defaults). The swapped order's link
+  // also switches the swap on, so the ghost it describes is there.
+  const openPanel = (event: MouseEvent): void => {
+    const link = (event.target as Element).closest<HTMLAnchorElement>('a[data-panel]');
+    if (!link) return;
+    const panel = slots.text.querySelector<HTMLElement>(`[data-eq="${link.dataset.panel}"]`);
+    if (!panel) return;
+    event.preventDefault();
+    if (link.dataset.panel === 'order' && !state.swap) update({ swap: true });
+    panel.tabIndex = -1;
+    panel.focus({ preventScroll: true });
+    panel.scrollIntoView({ block: 'start', behavior: context.reducedMotion ? 'auto' : 'smooth' });
+  };
+  slots.text.addEventListener('click', openPanel);
+
   // ---------------------------------------------------------------- controls under the scene
-  const model = createModelControls(slots.controls, state, (p) => update(p));
+  // Playback of the three turns: `made` runs from 0 to 3 (a turn a second), or, with reduced
+  // motion, a whole turn at a time twice a second. The state keeps whole turns only.
+  let made: number | null = null;
+  let stopAnimation: (() => void) | null = null;
+  const endPlay = (): void => {
+    stopAnimation?.();
+    stopAnimation = null;
+    made = null;
+    model.setPlaying(false);
+  };
+  const playTurns = (): (() => void) => {
+    endPlay();
+    made = 0;
+    walked = true;
+    update({ step: 0 });
+    model.setPlaying(true);
+    let held = 0;
+    stopAnimation = stage.animate((dt) => {
+      if (made === null) return false;
+      if (reducedMotion) {
+        held += dt;
+        if (held < 0.5) return true;
+        held = 0;
+        made = Math.floor(made) + 1;
+      } else {
+        made = Math.min(STEP_MAX, made + dt);
+      }
+      if (made >= STEP_MAX) {
+        endPlay();
+        update({ step: STEP_MAX });
+        return false;
+      }
+      const whole = Math.floor(made);
+      if (whole !== state.step) update({ step: whole });
+      else draw();
+      return true;
+    });
+    return endPlay;
+  };
+  // Once the turns have been shown one by one, their frames stay as ghosts at the end too.
+  let walked = state.step < STEP_MAX;
+  const model = createModelControls(
+    slots.controls,
+    state,
+    (p) => update(p),
+    () => state,
+    {
+      playTurns,
+      typed: (patch) => update(patch, 'typed'),
+    },
+  );
   const key = mountEquationPanels(slots.keyPanels, keyPanels, state, {
     url,
     mode: 'substituted',
   });
 
   // ---------------------------------------------------------------- one state, every view
+  /** The figure alone: every frame of the playback. */
+  const draw = (): void => {
+    scene.update(figureOf(state, made ?? state.step, walked));
+    stage.requestRender();
+  };
+
   const render = (): void => {
     const applied = appliedOf(state);
     const { axis, angle } = signedAxisAngle(applied);
-    scene.update({ applied, axis, angle });
+    scene.update(figureOf(state, made ?? state.step, walked));
     text.update(state);
     key.update(state);
     setText(model.status, statusText(state, axis, angle));
@@ -81,6 +154,12 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   };
 
   const update = (patch: Partial<EulerState>, source: Source = 'other'): void => {
+    // Stepping by hand stops a playback; a step set by the playback itself does not.
+    if (made !== null && patch.step !== undefined && patch.step !== Math.floor(made)) endPlay();
+    if (patch.step !== undefined && patch.step < STEP_MAX) walked = true;
+    // New angles all at once (a reset, a typed rotation) or a new sequence start a new walk.
+    else if (made === null && ('seq' in patch || ('phi' in patch && 'psi' in patch)))
+      walked = false;
     state = { ...state, ...patch };
     url.write(schema, state);
     model.set(state, patch, source);
@@ -92,7 +171,9 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
 
   return {
     dispose() {
+      endPlay();
       e7Link?.removeEventListener('click', openE7);
+      slots.text.removeEventListener('click', openPanel);
       text.dispose();
       key.dispose();
       scene.dispose();

@@ -1,11 +1,17 @@
 /**
  * What `lesson.md` may name (see src/equations/lesson-text.ts): §3.1's two groups of panels with
- * their inline controls and the paper's 180° example, §3.2's proper Euler panels and §3.3's
- * comparison.
+ * their inline controls and the paper's 180° example, §3.2's conventions (intrinsic = extrinsic
+ * reversed, the swapped order) and proper Euler panels, and §3.3's comparison.
  */
 import type { LessonParts } from '../../equations';
 import { defaultsOf } from '../../ui/url-state';
-import { axisAnglePanels, axisPanels, comparisonPanels, properEulerPanels } from './equations';
+import {
+  axisAnglePanels,
+  axisPanels,
+  comparisonPanels,
+  conventionPanels,
+  properEulerPanels,
+} from './equations';
 import { schema, type EulerState } from './state';
 
 export const parts: LessonParts<EulerState> = {
@@ -13,6 +19,7 @@ export const parts: LessonParts<EulerState> = {
   panels: {
     matrices: axisPanels,
     'axis-angle': axisAnglePanels,
+    convention: conventionPanels,
     'proper-euler': properEulerPanels,
     comparison: comparisonPanels,
   },

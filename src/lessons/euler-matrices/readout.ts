@@ -4,7 +4,7 @@
  * screen readers.
  */
 import type { Vec3 } from '../../math';
-import { ANGLE_NAMES, DEG, degreesText, type EulerState } from './state';
+import { DEG, angleNames, degreesText, type EulerState } from './state';
 
 const axisText = (axis: Vec3): string =>
   [axis.x, axis.y, axis.z].map((c) => c.toFixed(2).replace(/^-/, '\u2212')).join(', ');
@@ -19,7 +19,7 @@ export function statusText(state: EulerState, axis: Vec3, angle: number): string
 
 /** The figure's description: the sequence, its three angles and the turn they make. */
 export function stageDescription(state: EulerState, axis: Vec3, angle: number): string {
-  const names = ANGLE_NAMES[state.seq];
+  const names = angleNames(state.seq);
   const deg = (angle / DEG).toFixed(1);
   return `An airplane turned by the ${state.seq} angles ${names[0]} = ${degreesText(state.phi)}, ${names[1]} = ${degreesText(state.theta2)}, ${names[2]} = ${degreesText(state.psi)}: a turn of ${deg}° about the purple axis (${axisText(axis)}), with its body axes x′, y′, z′.`;
 }

@@ -2,32 +2,29 @@
  * The §3 scene: a small airplane (asymmetric, so every orientation looks different) turned by the
  * model's rotation, its body axes x′, y′, z′ (the columns of R), and the rotation's axis u with an
  * arc for its angle. With −q applied the axis flips to −u and the arc becomes 2π − angle, while the
- * airplane stays exactly where it was (E12).
+ * airplane stays exactly where it was (E12). While the turns are shown one by one, the frames
+ * after each turn stay as ghosts and the axis of the turn in progress is drawn; passive, the frame
+ * turns and the airplane stays. Two ghost airplanes compare: §3.1's one-axis turn and the swapped
+ * order. It draws an {@link EulerFigure} (figure.ts) and decides nothing itself.
  */
 import * as THREE from 'three';
 import { createArrow, type Arrow } from '../../render/arrow';
 import { toThreeQuaternion } from '../../render/adapter';
 import { AXIS_COLORS, createLabel } from '../../render/axes';
+import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Stage } from '../../render/stage';
 import { createAirplane } from '../../render/airplane';
-import type { Quat, Vec3 } from '../../math';
+import type { Quat } from '../../math';
+import type { EulerFigure } from './figure';
 import { setText } from '../../ui/text';
 
 export const MODEL_COLOR = '#E69F00';
 export const AXIS_U_COLOR = '#CC79A7';
-
-export interface EulerSceneView {
-  /** The quaternion applied to the model (q or −q). */
-  readonly applied: Quat;
-  /** The rotation axis of `applied` (unit), as `fromAxisAngle(axis, angle) = applied` exactly. */
-  readonly axis: Vec3;
-  /** Its angle, radians, in [0, 2π). */
-  readonly angle: number;
-}
+export const IMAGE_COLOR = '#009E73';
 
 export interface EulerScene {
   readonly model: THREE.Group;
-  update(view: EulerSceneView): void;
+  update(view: EulerFigure): void;
   /** The airplane's world rotation as drawn, row-major 3×3 (for tests and the figure's data). */
   modelMatrix(): number[];
   dispose(): void;
@@ -45,6 +42,10 @@ export function createEulerScene(stage: Stage): EulerScene {
   root.add(model);
 
   // The body axes: where R sends i, j, k (the columns of R), labelled so colour is not the only cue.
+  // In their own group: passive, the frame turns and the airplane does not.
+  const frameGroup = new THREE.Group();
+  frameGroup.name = 'body-frame';
+  root.add(frameGroup);
   const bodyArrows: Arrow[] = [];
   const bodyDirs = [
     new THREE.Vector3(1, 0, 0),
@@ -56,13 +57,72 @@ export function createEulerScene(stage: Stage): EulerScene {
   for (let i = 0; i < 3; i++) {
     const arrow = createArrow({ color: colors[i]!, radius: 0.02, opacity: 0.85 });
     arrow.set(bodyDirs[i]!.clone().multiplyScalar(1.05));
-    model.add(arrow.object);
+    frameGroup.add(arrow.object);
     bodyArrows.push(arrow);
     const tip = bodyDirs[i]!.clone().multiplyScalar(1.2);
-    model.add(
+    frameGroup.add(
       createLabel(names[i]!, [tip.x, tip.y, tip.z], { color: colors[i]!, className: 'body-label' }),
     );
   }
+
+  // The frames after turn 1 and turn 2, faint, each naming the axis the next turn is about.
+  const ghostFrames = [0, 1].map(() => {
+    const group = new THREE.Group();
+    const arrows = bodyDirs.map((d, i) => {
+      const arrow = createArrow({ color: colors[i]!, radius: 0.012, opacity: 0.35 });
+      arrow.set(d.clone().multiplyScalar(1.25));
+      group.add(arrow.object);
+      return arrow;
+    });
+    const label = createLabel('', [0, 0, 0], { className: 'ghost-axis-label' });
+    group.add(label);
+    group.visible = false;
+    root.add(group);
+    return { group, arrows, label };
+  });
+
+  // The axis of the turn in progress, through the origin both ways.
+  const turnArrow = createArrow({ color: '#555b66', radius: 0.014, opacity: 0.9 });
+  turnArrow.object.visible = false;
+  root.add(turnArrow.object);
+  const turnLabel = createLabel('', [0, 0, 0], { className: 'turn-axis-label' });
+  turnLabel.visible = false;
+  root.add(turnLabel);
+
+  // Ghost airplanes, each a rotation other than the model's, so each in its own hue: the swapped
+  // order a result (bluish green), §3.1's one-axis turn grey; and labelled, not by colour alone.
+  const ghostPlane = (name: string, color: string, text: string) => {
+    const group = new THREE.Group();
+    group.name = name;
+    group.add(createAirplane(track, color, { opacity: 0.4 }));
+    const label = createLabel('', [0, 0, 0], { color: text, className: 'ghost-plane-label' });
+    root.add(label);
+    group.visible = false;
+    label.visible = false;
+    root.add(group);
+    return { group, label };
+  };
+  const swapGhost = ghostPlane('swapped-order', IMAGE_COLOR, '#00795a');
+  const focusGhost = ghostPlane('one-axis-turn', '#777777', '#555555');
+  const nose = new THREE.Vector3();
+  const placeGhost = (
+    ghost: { group: THREE.Group; label: CSS2DObject },
+    view: { q: Quat; label: string } | null,
+    beside?: THREE.Vector3,
+  ): void => {
+    ghost.group.visible = view !== null;
+    ghost.label.visible = view !== null;
+    if (!view) return;
+    ghost.group.quaternion.copy(toThreeQuaternion(view.q, tq));
+    if (beside) ghost.group.position.copy(beside);
+    // Above the ghost, clear of its wings whichever way it is turned.
+    nose.set(0, 0, 0.95).add(ghost.group.position);
+    ghost.label.position.copy(nose);
+    setText(ghost.label.element, view.label);
+  };
+  // Side by side with the model, to the right as the figure opens: on top of it, two airplanes
+  // a few degrees apart cannot be told apart.
+  const SWAP_BESIDE = new THREE.Vector3(-0.55, 0.83, 0).multiplyScalar(1.55);
 
   // The rotation axis u through the origin, both ways, and the arc of its angle.
   const axisArrow = createArrow({ color: AXIS_U_COLOR, radius: 0.024 });
@@ -110,11 +170,42 @@ export function createEulerScene(stage: Stage): EulerScene {
       .addScaledVector(p, ARC_RADIUS * Math.cos(t))
       .addScaledVector(w, ARC_RADIUS * Math.sin(t));
 
-  const update = (view: EulerSceneView): void => {
-    toThreeQuaternion(view.applied, tq);
-    model.quaternion.copy(tq);
+  const update = (view: EulerFigure): void => {
+    model.quaternion.copy(toThreeQuaternion(view.airplane, tq));
+    frameGroup.quaternion.copy(toThreeQuaternion(view.frame, tq));
 
-    const small = view.angle < 1e-6 || view.angle > 2 * Math.PI - 1e-6;
+    ghostFrames.forEach((ghost, k) => {
+      const g = view.ghosts[k];
+      ghost.group.visible = g !== undefined;
+      if (!g) return;
+      ghost.group.quaternion.copy(toThreeQuaternion(g.q, tq));
+      ghost.label.visible = g.next !== null;
+      if (g.next) {
+        const at = bodyDirs[g.next.axis]!.clone().multiplyScalar(1.42);
+        ghost.label.position.copy(at);
+        setText(ghost.label.element, g.next.label);
+        ghost.label.element.style.color = colors[g.next.axis]!;
+      }
+    });
+    turnArrow.object.visible = view.turnAxis !== null;
+    turnLabel.visible = view.turnAxis !== null;
+    if (view.turnAxis) {
+      const d = view.turnAxis.dir;
+      turnArrow.set(
+        { x: d.x * 3.4, y: d.y * 3.4, z: d.z * 3.4 },
+        { x: -d.x * 1.7, y: -d.y * 1.7, z: -d.z * 1.7 },
+      );
+      turnLabel.position.set(d.x * 1.95, d.y * 1.95, d.z * 1.95);
+      setText(turnLabel.element, view.turnAxis.label);
+    }
+    placeGhost(
+      swapGhost,
+      view.swapped && { q: view.swapped, label: 'first two turns swapped' },
+      SWAP_BESIDE,
+    );
+    placeGhost(focusGhost, view.focus);
+
+    const small = !view.showArc || view.angle < 1e-6 || view.angle > 2 * Math.PI - 1e-6;
     u.set(view.axis.x, view.axis.y, view.axis.z).normalize();
     axisArrow.object.visible = !small;
     axisBack.visible = !small;
@@ -179,6 +270,8 @@ export function createEulerScene(stage: Stage): EulerScene {
     },
     dispose() {
       for (const a of bodyArrows) a.dispose();
+      for (const g of ghostFrames) for (const a of g.arrows) a.dispose();
+      turnArrow.dispose();
       axisArrow.dispose();
       arc.geometry.dispose();
       root.removeFromParent();

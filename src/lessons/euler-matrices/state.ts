@@ -5,36 +5,89 @@
  * and radians everywhere past {@link rotationOf}.
  *
  * URL params (see LESSON_PARAMS in src/equations/errata.ts, which the errata page's deep links use):
- * `theta` (§3.1 R_x, R_y, R_z), `alpha` + `axis` (§3.1 axis–angle), `seq` + `phi`, `theta2`, `psi`
- * (§3.2 and the model), `neg` (apply −q), and the panels' own `eq` / `printed`.
+ * `theta` + `focus` (§3.1 R_x, R_y, R_z and the one the figure shows), `alpha` + `axis` (§3.1
+ * axis–angle), `seq` + `phi`, `theta2`, `psi` (§3.2 and the model; `seq` uppercase is intrinsic,
+ * lowercase extrinsic, as in scipy), `passive`, `step` (turns made), `swap` (first two turns
+ * swapped), `neg` (apply −q), and the panels' own `eq` / `printed`.
  */
-import { fromEuler, negate } from '../../math';
+import { fromAxisAngle, fromEuler, multiply, negate, sequenceAxes } from '../../math';
 import type { EulerSequence, Quat, Vec3 } from '../../math';
-import { boolParam, enumParam, numberParam, vec3Param } from '../../ui/url-state';
+import { boolParam, enumParam, intParam, numberParam, vec3Param } from '../../ui/url-state';
 
-/** The sequences the selector offers: the paper's proper Euler ZXZ (§3.2), and two Tait–Bryan orders. */
-export const SEQUENCES = ['ZXZ', 'XYZ', 'ZYX'] as const satisfies readonly EulerSequence[];
-export type Sequence = (typeof SEQUENCES)[number];
+/**
+ * The 12 orders the selector offers, as intrinsic sequences: the paper's proper Euler ZXZ (§3.2)
+ * and Tait–Bryan XYZ (§4.1) first, then the aircraft's ZYX, the other Tait–Bryan orders and the
+ * other proper Euler orders. The intrinsic/extrinsic switch writes each in lowercase (scipy).
+ */
+export const ORDERS = [
+  'ZXZ',
+  'XYZ',
+  'ZYX',
+  'XZY',
+  'YXZ',
+  'YZX',
+  'ZXY',
+  'XYX',
+  'XZX',
+  'YXY',
+  'YZY',
+  'ZYZ',
+] as const satisfies readonly EulerSequence[];
+export type Order = (typeof ORDERS)[number];
 
-/** The angle names the paper uses for each sequence's three angles (§3.1). */
-export const ANGLE_NAMES: Readonly<Record<Sequence, readonly [string, string, string]>> = {
-  ZXZ: ['φ', 'θ', 'ψ'],
-  XYZ: ['α', 'β', 'γ'],
-  ZYX: ['ψ', 'θ', 'φ'],
-};
+/** Every sequence the lesson takes: the 12 orders, intrinsic (uppercase) or extrinsic (lowercase). */
+export const SEQUENCES = [
+  ...ORDERS,
+  ...ORDERS.map((o) => o.toLowerCase() as Lowercase<Order>),
+] as const satisfies readonly EulerSequence[];
+export type Sequence = Order | Lowercase<Order>;
 
-/** The axis each angle turns about, in order (intrinsic: about the moving axes). */
-export const ANGLE_AXES: Readonly<Record<Sequence, readonly [string, string, string]>> = {
-  ZXZ: ['z', 'x′', 'z″'],
-  XYZ: ['x', 'y′', 'z″'],
-  ZYX: ['z', 'y′', 'x″'],
-};
+/** The order of a sequence (its letters, uppercase). */
+export const orderOf = (seq: Sequence): Order => seq.toUpperCase() as Order;
+/** True for a lowercase (extrinsic, fixed-axes) sequence. */
+export const isExtrinsic = (seq: Sequence): boolean => seq !== seq.toUpperCase();
+/** The sequence of `order` in the chosen convention. */
+export const withConvention = (order: Order, extrinsic: boolean): Sequence =>
+  extrinsic ? (order.toLowerCase() as Sequence) : order;
 
-export const SEQUENCE_LABELS: Readonly<Record<Sequence, string>> = {
-  ZXZ: 'ZXZ: proper Euler (φ, θ, ψ), §3.2',
-  XYZ: 'XYZ: Tait–Bryan (α, β, γ), §4.1',
-  ZYX: 'ZYX: yaw, pitch, roll',
-};
+const isProper = (order: Order): boolean => order[0] === order[2];
+
+/**
+ * The angle names the paper uses (§3.1, §4.1): proper Euler (φ, θ, ψ), Tait–Bryan (α, β, γ), and
+ * the aircraft's ZYX as yaw ψ, pitch θ, roll φ.
+ */
+export function angleNames(seq: Sequence): readonly [string, string, string] {
+  const order = orderOf(seq);
+  if (order === 'ZYX') return ['ψ', 'θ', 'φ'];
+  return isProper(order) ? ['φ', 'θ', 'ψ'] : ['α', 'β', 'γ'];
+}
+
+/**
+ * The axis each angle turns about, in order: intrinsic turns are about the moving axes (z, x′,
+ * z″), extrinsic ones about the fixed world axes (z, x, z).
+ */
+export function angleAxes(seq: Sequence): readonly [string, string, string] {
+  const [a, b, c] = orderOf(seq).toLowerCase() as unknown as [string, string, string];
+  return isExtrinsic(seq) ? [`fixed ${a}`, `fixed ${b}`, `fixed ${c}`] : [a, `${b}′`, `${c}″`];
+}
+
+/** The selector's label of each order. */
+export function orderLabel(order: Order): string {
+  if (order === 'ZXZ') return 'ZXZ: proper Euler (φ, θ, ψ), §3.2';
+  if (order === 'XYZ') return 'XYZ: Tait–Bryan (α, β, γ), §4.1';
+  if (order === 'ZYX') return 'ZYX: Tait–Bryan, yaw, pitch, roll';
+  return `${order}: ${isProper(order) ? 'proper Euler' : 'Tait–Bryan'}`;
+}
+
+/**
+ * Which one-axis matrix of §3.1 the figure shows as a ghost, or none (until θ is first moved: the
+ * ghost belongs to §3.1 and would crowd the model at the start).
+ */
+export const FOCUS = ['x', 'y', 'z', 'none'] as const;
+export type Focus = (typeof FOCUS)[number];
+
+/** How many of the three turns the figure has made (3: the whole rotation). */
+export const STEP_MAX = 3;
 
 const angle = (value: number) => numberParam({ default: value, min: -180, max: 180, digits: 2 });
 
@@ -45,7 +98,7 @@ export const schema = {
   alpha: numberParam({ default: 180, min: -360, max: 360, digits: 2 }),
   /** §3.1 axis–angle: the axis β (normalised for the formula, kept as typed in the URL). */
   axis: vec3Param({ default: { x: 0, y: 0, z: 1 }, min: -100, max: 100, nonZero: true }),
-  /** The Euler sequence of the model's three angles (scipy: uppercase = intrinsic). */
+  /** The Euler sequence of the model's three angles (scipy: uppercase intrinsic, lowercase extrinsic). */
   seq: enumParam(SEQUENCES, 'ZXZ'),
   /** The model's first, second and third Euler angles, degrees (φ, θ, ψ for ZXZ). */
   phi: angle(30),
@@ -53,6 +106,14 @@ export const schema = {
   psi: angle(70),
   /** Apply −q instead of q to the model (E12: it does not move). */
   neg: boolParam(false),
+  /** Passive: the frame turns and the airplane stays; the matrices are transposed (§3.2). */
+  passive: boolParam(false),
+  /** How many of the three turns are made, 0 to 3 (3: the whole rotation). */
+  step: intParam({ default: STEP_MAX, min: 0, max: STEP_MAX }),
+  /** Also show the rotation with its first two turns swapped: order matters. */
+  swap: boolParam(false),
+  /** §3.1: the one-axis matrix whose turn by θ the figure shows as a ghost. */
+  focus: enumParam(FOCUS, 'none'),
 };
 
 export interface EulerState {
@@ -64,6 +125,10 @@ export interface EulerState {
   readonly theta2: number;
   readonly psi: number;
   readonly neg: boolean;
+  readonly passive: boolean;
+  readonly step: number;
+  readonly swap: boolean;
+  readonly focus: Focus;
 }
 
 export const DEG = Math.PI / 180;
@@ -76,6 +141,33 @@ export function anglesOf(s: EulerState): [number, number, number] {
 /** The unit quaternion of the model's Euler angles (before −q is applied). */
 export function rotationOf(s: EulerState): Quat {
   return fromEuler(anglesOf(s), s.seq);
+}
+
+/** The three one-axis turns in the order they are made: each one's unit axis (world letters) and angle, radians. */
+export function turnsOf(s: EulerState): { axis: Vec3; angle: number }[] {
+  const { axes } = sequenceAxes(s.seq);
+  const angles = anglesOf(s);
+  return [0, 1, 2].map((i) => ({ axis: axes[i]!, angle: angles[i]! }));
+}
+
+/**
+ * The rotation after `made` of the three turns (0 to 3; a fraction is part of the next turn, for
+ * playback). Intrinsic `ABC` turns about the moving axes, so each later turn multiplies on the
+ * right, `q_A(a) q_B(b) q_C(c)`; extrinsic `abc` turns about the fixed axes, on the left,
+ * `q_c(c) q_b(b) q_a(a)`.
+ */
+export function partialRotation(s: EulerState, made: number): Quat {
+  const turns = turnsOf(s).map((t, i) =>
+    fromAxisAngle(t.axis, t.angle * Math.min(1, Math.max(0, made - i))),
+  );
+  const [q0, q1, q2] = turns as [Quat, Quat, Quat];
+  return s.seq === orderOf(s.seq) ? multiply(multiply(q0, q1), q2) : multiply(multiply(q2, q1), q0);
+}
+
+/** The rotation with the first two turns made in the other order: what swapping them changes. */
+export function swappedRotation(s: EulerState): Quat {
+  const [t0, t1, t2] = turnsOf(s).map((t) => fromAxisAngle(t.axis, t.angle)) as [Quat, Quat, Quat];
+  return s.seq === orderOf(s.seq) ? multiply(multiply(t1, t0), t2) : multiply(multiply(t2, t0), t1);
 }
 
 /** The quaternion actually applied to the model: q, or −q when the switch is on. */

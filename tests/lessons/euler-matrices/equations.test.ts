@@ -46,6 +46,10 @@ const stateArb = fc.record({
   theta2: angle,
   psi: angle,
   neg: fc.boolean(),
+  passive: fc.boolean(),
+  step: fc.integer({ min: 0, max: 3 }),
+  swap: fc.boolean(),
+  focus: fc.constantFrom('x', 'y', 'z', 'none' as const),
 });
 const unitQuat = fc
   .tuple(

@@ -25,11 +25,15 @@ describe('the euler-matrices URL state', () => {
       theta: -42.5,
       alpha: 270,
       axis: { x: 1, y: -2, z: 0.5 },
-      seq: 'ZYX',
+      seq: 'zyx',
       phi: 12.25,
       theta2: -80,
       psi: 179,
       neg: true,
+      passive: true,
+      step: 1,
+      swap: true,
+      focus: 'x',
     };
     const params = new URLSearchParams();
     writeParams(schema, state, params);
@@ -43,8 +47,11 @@ describe('the euler-matrices URL state', () => {
     expect(values.axis).toEqual({ x: 0, y: 0, z: 1 });
   });
 
-  it('reads the sequence case-insensitively', () => {
-    expect(read('seq=xyz').values.seq).toBe('XYZ');
+  it('reads the sequence’s case as scipy does: uppercase intrinsic, lowercase extrinsic', () => {
+    expect(read('seq=XYZ').values.seq).toBe('XYZ');
+    expect(read('seq=xyz').values.seq).toBe('xyz');
+    // Mixed case names no convention: the intrinsic one, as before.
+    expect(read('seq=Xyz').values.seq).toBe('XYZ');
   });
 
   it('applies −q without changing the rotation matrix', () => {
