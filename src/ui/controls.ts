@@ -303,8 +303,7 @@ export function createStepper(onStep: (delta: -1 | 1) => void, className = ''): 
     previous,
     next,
     set(step, total, noun = 'Step', start = 1) {
-      const text = `${noun} ${step} of ${total}`;
-      if (count.textContent !== text) count.textContent = text;
+      setText(count, `${noun} ${step} of ${total}`);
       // aria-disabled, not disabled: a disabled button drops the keyboard focus on the last step.
       // Written only on a change: lessons call this on every update, a slider's too.
       const first = String(step <= start);

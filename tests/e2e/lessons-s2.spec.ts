@@ -243,7 +243,7 @@ test.describe('rotation-proof lesson', () => {
     await expect(page.locator('body')).not.toContainText('NaN');
   });
 
-  const stepPanel = (page: Page) => page.locator('.rp-step-panel figure.eqp');
+  const stepPanel = (page: Page) => page.locator('.rp-step-panel .is-current figure.eqp');
 
   test('Next and Previous step walk through a case: the panel, its check, the figure and the URL follow', async ({
     page,

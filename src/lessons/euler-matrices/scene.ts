@@ -122,7 +122,7 @@ export function createEulerScene(stage: Stage): EulerScene {
   };
   // Side by side with the model, to the right as the figure opens: on top of it, two airplanes
   // a few degrees apart cannot be told apart.
-  const SWAP_BESIDE = new THREE.Vector3(-0.55, 0.83, 0).multiplyScalar(1.55);
+  const SWAP_BESIDE = new THREE.Vector3(-0.55, 0.83, 0).multiplyScalar(1.3);
 
   // The rotation axis u through the origin, both ways, and the arc of its angle.
   const axisArrow = createArrow({ color: AXIS_U_COLOR, radius: 0.024 });

@@ -7,6 +7,7 @@
  */
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { mountLessonText } from '../../ui/lesson-text';
+import { mountPanelDeck } from '../../ui/panel-deck';
 import { createQuatField } from '../../ui/quat-field';
 import type { LessonContext, MountedLesson } from '../types';
 import { createProofControls, type KeepSlider } from './controls';
@@ -15,7 +16,16 @@ import { theoremView } from './equations';
 import { parts } from './parts';
 import { createReadout } from './readout';
 import { createProofScene } from './scene';
-import { fromLink, fromParams, schema, toParams, type ProofState } from './state';
+import {
+  CASES,
+  STEP_COUNTS,
+  fromLink,
+  fromParams,
+  schema,
+  toParams,
+  type ProofCase,
+  type ProofState,
+} from './state';
 import { stepView } from './steps';
 import './rotation-proof.css';
 
@@ -53,8 +63,16 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   slots.controls.append(controls.element);
   // Beside its text in the reading column; embedded, with no reading column, under the figure.
   (embed ? slots.controls : text.controls('walk')).prepend(controls.walk);
-  const step = mountEquationPanels(controls.stepHost, (s: ProofState) => [stepView(s)], state, {
-    url,
+  // Every line of every case, one card each: a step then shows a card that is already laid out.
+  const step = mountPanelDeck(controls.stepHost, {
+    keys: CASES.flatMap((c) => Array.from({ length: STEP_COUNTS[c] }, (_, i) => `${c}-${i + 1}`)),
+    keyOf: (s: ProofState) => `${s.case}-${Math.min(STEP_COUNTS[s.case], Math.max(1, s.step))}`,
+    build: (s: ProofState, key: string) => {
+      const [c, n] = key.split('-') as [ProofCase, string];
+      return [stepView({ ...s, case: c, step: Number(n) })];
+    },
+    initial: state,
+    panels: { url },
   });
 
   const readout = createReadout();
