@@ -248,6 +248,32 @@ test.describe('lesson euler-matrices', () => {
 });
 
 test.describe('lesson gimbal', () => {
+  test('locked at β = 90°: two degrees of freedom, the status names α and γ, the margin is stated', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'beta=90' });
+    const meter = page.locator('.lock-meter');
+    await expect(meter.locator('.lock-meter-freedom strong')).toHaveText('2');
+    await expect(meter).toContainText('α (the red outer ring) and γ (the blue inner ring)');
+    await expect(meter).toContainText('within 0.5° of β = ±90°');
+    await page.getByRole('slider', { name: /β: middle ring/ }).focus();
+    await page.keyboard.press('ArrowLeft');
+    await expect(meter.locator('.lock-meter-freedom strong')).toHaveText('3');
+  });
+
+  test('under reduced motion the lost-axis demo steps once there and back, then stops', async ({
+    browser,
+  }) => {
+    const context = await browser.newContext({ reducedMotion: 'reduce' });
+    const page = await context.newPage();
+    await openLesson(page, 'gimbal', { query: 'beta=80' });
+    const demo = page.getByRole('button', { name: 'Turn about the lost axis' });
+    await demo.click();
+    await expect(demo).toHaveAttribute('aria-pressed', 'true');
+    await expect(demo).toHaveAttribute('aria-pressed', 'false', { timeout: 8000 });
+    await context.close();
+  });
+
   test('draws the airplane in the gimbal as R_x(α) R_y(β) R_z(γ), scipy “XYZ”', async ({
     page,
   }) => {

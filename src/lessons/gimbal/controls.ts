@@ -10,7 +10,7 @@ import {
   type Slider,
   type Toggle,
 } from '../../ui/controls';
-import { setText } from '../../ui/text';
+import { setAttr, setText } from '../../ui/text';
 import { DEG, LOCKED_BELOW, NEAR_BELOW, type GimbalState } from './state';
 
 export const degreesText = (v: number, digits = 1): string =>
@@ -28,8 +28,8 @@ export interface GimbalControls {
   readonly demoToggle: Toggle;
   /** Shows `state` in the sliders and the lock switch. */
   sync(state: GimbalState): void;
-  /** Shows the distance from lock, in degrees, and the sentence under the meter. */
-  meter(distance: number, text: string): void;
+  /** Shows the distance from lock, in degrees, the degrees of freedom, and the sentence under the meter. */
+  meter(distance: number, text: string, freedom: { rank: 2 | 3; smallest: number }): void;
   dispose(): void;
 }
 
@@ -113,7 +113,16 @@ export function createGimbalControls(
   const meterText = document.createElement('p');
   meterText.className = 'lock-meter-text';
   meterText.setAttribute('aria-live', 'polite');
-  meterBox.append(meterHead, meter, meterText);
+  // The rank of the angles-to-rotation map, from the Jacobian's smallest singular value.
+  const freedomLine = document.createElement('p');
+  freedomLine.className = 'lock-meter-freedom';
+  const freedomValue = document.createElement('strong');
+  const freedomWhy = document.createElement('span');
+  freedomLine.append('Degrees of freedom: ', freedomValue, ' ', freedomWhy);
+  const margin = document.createElement('p');
+  margin.className = 'lock-meter-margin';
+  margin.textContent = `Locked means within ${LOCKED_BELOW}° of β = ±90°, here and in every panel.`;
+  meterBox.append(meterHead, meter, meterText, freedomLine, margin);
 
   const demoHint = document.createElement('p');
   demoHint.id = 'gimbal-demo-hint';
@@ -138,11 +147,17 @@ export function createGimbalControls(
       sliders.gamma.set(state.gamma);
       lockToggle.set(state.beta === 90);
     },
-    meter(distance, text) {
+    meter(distance, text, freedom) {
       meter.value = distance;
       setText(meterValue, degreesText(distance));
-      meterBox.dataset.state = lockStateOf(distance);
-      if (meterText.textContent !== text) meterText.textContent = text;
+      setAttr(meterBox, 'data-state', lockStateOf(distance));
+      setText(meterText, text);
+      setText(freedomValue, String(freedom.rank));
+      setText(
+        freedomWhy,
+        `(smallest singular value of the angle-rate Jacobian: ${freedom.smallest.toFixed(3)})`,
+      );
+      setAttr(freedomLine, 'data-rank', String(freedom.rank));
     },
     dispose() {
       for (const element of elements) element.remove();

@@ -21,10 +21,17 @@ export interface LostAxisDemo {
   readonly swing: { readonly alpha: number; readonly gamma: number };
 }
 
-/** `step` receives each frame's ring angles and the axis the airplane turns about. */
+/** Under reduced motion: the turn in 15° steps, one every half second, once there and back. */
+const STILL_STEPS = [15, 30, 15, 0, -15, -30, -15, 0].map((d) => d * DEG);
+
+/**
+ * `step` receives each frame's ring angles and the axis the airplane turns about. With
+ * `reducedMotion` the turn goes in still steps and ends after one cycle, calling `ended`.
+ */
 export function createLostAxisDemo(
   stage: Stage,
   step: (angles: GimbalState, axis: Vec3) => void,
+  options: { readonly reducedMotion?: boolean; readonly ended?: () => void } = {},
 ): LostAxisDemo {
   let stop: (() => void) | null = null;
   let swing = { alpha: 0, gamma: 0 };
@@ -38,9 +45,25 @@ export function createLostAxisDemo(
       let lo = { alpha: from.alpha, gamma: from.gamma };
       let hi = { ...lo };
       swing = { alpha: 0, gamma: 0 };
+      let held = 0;
+      let index = -1;
       stop = stage.animate((dt) => {
         t += dt;
-        const phi = DEMO_AMPLITUDE * Math.sin((2 * Math.PI * t) / DEMO_PERIOD);
+        let phi: number;
+        if (options.reducedMotion) {
+          held += dt;
+          if (index >= 0 && held < 0.5) return true;
+          held = 0;
+          index += 1;
+          if (index >= STILL_STEPS.length) {
+            stop = null;
+            options.ended?.();
+            return false;
+          }
+          phi = STILL_STEPS[index]!;
+        } else {
+          phi = DEMO_AMPLITUDE * Math.sin((2 * Math.PI * t) / DEMO_PERIOD);
+        }
         const next = followAngles(multiply(fromAxisAngle(n, phi), q0), prev);
         // Unwrap so the swing counts the rings' real travel, not a jump at ±180°.
         const unwrap = (a: number, b: number) => b + ((((a - b + 180) % 360) + 360) % 360) - 180;

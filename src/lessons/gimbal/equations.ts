@@ -22,7 +22,15 @@ import {
 } from '../../equations/forms';
 import { fromEuler, gimbalLock, toEuler, toMatrix } from '../../math';
 import type { Quat } from '../../math';
-import { DEG, SEQ, anglesOf, orientationOf, type GimbalState } from './state';
+import {
+  DEG,
+  LOCKED_BELOW,
+  SEQ,
+  anglesOf,
+  orientationOf,
+  wrapDegrees,
+  type GimbalState,
+} from './state';
 
 const T = String.raw;
 
@@ -110,13 +118,16 @@ export function quaternionPanel(
   const distance = gimbalLock(q, SEQ);
   const [ra, rb, rg] = recovered;
   const notes: string[] = [];
-  if (distance < 1e-7) {
+  if (distance / DEG < LOCKED_BELOW) {
+    const same = [ra!, rb!, rg!].every(
+      (r, i) => Math.abs(wrapDegrees((r - [alpha, beta, gamma][i]!) / DEG)) < 1e-6,
+    );
     notes.push(
-      `Locked: q is an ordinary unit quaternion, but the angles that come back are (${deg(ra!)}, ${deg(rb!)}, ${deg(rg!)}), not the ones you set. Only α ${beta > 0 ? '+' : '−'} γ = ${deg(beta > 0 ? alpha + gamma : alpha - gamma)} is fixed; the split is arbitrary.`,
+      `Locked (within ${LOCKED_BELOW}° of β = ±90°): q is an ordinary unit quaternion, but the angles that come back are (${deg(ra!)}, ${deg(rb!)}, ${deg(rg!)})${same ? ', and the least change of q would swing α and γ far from them' : ', not the ones you set'}. Only α ${beta > 0 ? '+' : '−'} γ = ${deg(beta > 0 ? alpha + gamma : alpha - gamma)} is well defined; the split is arbitrary.`,
     );
   } else {
     notes.push(
-      `${deg(distance)} from lock: the angles come back (up to the equivalent set α + 180°, 180° − β, γ + 180°).`,
+      `${deg(distance)} from lock (locked below ${LOCKED_BELOW}°): the angles come back (up to the equivalent set α + 180°, 180° − β, γ + 180°).`,
     );
   }
   notes.push(

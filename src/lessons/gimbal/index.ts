@@ -13,17 +13,18 @@ import { createLostAxisDemo } from './demo';
 import { keyPanels } from './equations';
 import { parts } from './parts';
 import { createGimbalScene } from './scene';
-import { DEG, lockDistance, lostAxisOf, schema, type GimbalState } from './state';
+import { DEG, freedomOf, lockDistance, lostAxisOf, schema, type GimbalState } from './state';
 import './style.css';
 
 const METER_TEXT = {
-  locked: 'Locked: α and γ now turn the airplane about the same axis.',
-  near: 'Close to lock: the inner and outer axles are almost lined up.',
+  locked:
+    'Locked: α (the red outer ring) and γ (the blue inner ring) now turn the airplane about the same axis, and no ring turns it about the purple lost axis.',
+  near: 'Close to lock: the inner and outer axles are almost lined up, so α and γ nearly do the same thing.',
   free: 'Free: the three rings turn the airplane about three different axes.',
 } as const;
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
-  const { stage, slots, url } = context;
+  const { stage, slots, url, reducedMotion } = context;
   let state: GimbalState = url.read(schema);
 
   stage.setView([4.7, 3.3, 2.7]);
@@ -31,7 +32,13 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const text = mountLessonText(slots.text, parts, state, { url });
   const key = mountEquationPanels(slots.keyPanels, keyPanels, state, { url });
 
-  const demo = createLostAxisDemo(stage, (angles, axis) => update(angles, axis));
+  const demo = createLostAxisDemo(stage, (angles, axis) => update(angles, axis), {
+    reducedMotion,
+    ended: () => {
+      controls.demoToggle.set(false);
+      update({});
+    },
+  });
   const stopDemo = (): void => {
     if (!demo.stop()) return;
     controls.demoToggle.set(false);
@@ -67,6 +74,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       beta: state.beta * DEG,
       gamma: state.gamma * DEG,
       lostAxis: demoAxis ?? (lock === 'free' ? null : lostAxisOf(state)),
+      lock,
     });
     text.update(state);
     key.update(state);
@@ -76,6 +84,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       demo.running
         ? `The rings have swung α through ${degreesText(swing.alpha, 0)} and γ through ${degreesText(swing.gamma, 0)} to follow a 60° turn.`
         : METER_TEXT[lock],
+      freedomOf(state),
     );
     stage.describe(
       `A 3-axis gimbal: the red outer ring at α = ${degreesText(state.alpha)}, the green middle ring at β = ${degreesText(state.beta)}, the blue inner ring at γ = ${degreesText(state.gamma)}, holding an airplane. ${lock === 'locked' ? 'The gimbal is locked: the inner and outer axles are aligned.' : `${degreesText(distance)} from gimbal lock.`}`,

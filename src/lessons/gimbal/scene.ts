@@ -32,6 +32,8 @@ export interface GimbalSceneView {
   readonly gamma: number;
   /** The lost axis (world, unit) when the gimbal is near lock, or null. */
   readonly lostAxis: Vec3 | null;
+  /** How near lock: near and locked light up the outer and middle rings, the two that become coplanar. */
+  readonly lock?: 'free' | 'near' | 'locked';
 }
 
 export interface GimbalScene {
@@ -163,6 +165,14 @@ export function createGimbalScene(stage: Stage): GimbalScene {
   const plane = createAirplane(track, MODEL_COLOR);
   plane.scale.setScalar(0.78);
   model.add(plane);
+  // Figure 3's body axes on the airplane itself: roll about its nose (x), pitch about its wings
+  // (y), yaw about its fin (z).
+  for (const [text, at] of [
+    ['roll', [0.78, 0, 0.1]],
+    ['pitch', [0, 0.66, 0.08]],
+    ['yaw', [-0.3, 0, 0.42]],
+  ] as const)
+    model.add(createLabel(text, [...at], { color: '#8a5a00', className: 'body-axis-label' }));
   inner.add(model);
 
   // The lost axis at (or near) lock: the direction no ring can turn about.
@@ -192,6 +202,15 @@ export function createGimbalScene(stage: Stage): GimbalScene {
       return [e[0]!, e[4]!, e[8]!, e[1]!, e[5]!, e[9]!, e[2]!, e[6]!, e[10]!];
     },
     update(view) {
+      // Near lock the middle ring folds into the outer ring's plane: those two glow. (It is then
+      // the inner axle that lies along the outer one, so α and γ turn about one axis.)
+      const glow = view.lock === 'locked' ? 0.55 : view.lock === 'near' ? 0.25 : 0;
+      for (const m of [ringMaterials.outer, ringMaterials.middle]) {
+        if (m.emissiveIntensity !== glow) {
+          m.emissive.set(glow > 0 ? '#ffb000' : '#000000');
+          m.emissiveIntensity = glow;
+        }
+      }
       setAbout(outer, X, view.alpha);
       setAbout(middle, Y, view.beta);
       setAbout(inner, Z, view.gamma);

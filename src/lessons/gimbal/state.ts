@@ -6,7 +6,16 @@
  * URL params (LESSON_PARAMS in src/equations/errata.ts): `alpha`, `beta`, `gamma` in degrees, and
  * the panels' own `eq` / `printed`.
  */
-import { fromAxisAngle, fromEuler, gimbalLock, rotateVector, toEuler } from '../../math';
+import { LOCK_MARGIN_DEG } from '../../equations';
+import {
+  eulerJacobian,
+  fromAxisAngle,
+  fromEuler,
+  gimbalLock,
+  rotateVector,
+  singularValues,
+  toEuler,
+} from '../../math';
 import type { EulerAngles, Quat, Vec3 } from '../../math';
 import { numberParam } from '../../ui/url-state';
 
@@ -45,8 +54,11 @@ export function lockDistance(s: GimbalState): number {
   return gimbalLock(orientationOf(s), SEQ) / DEG;
 }
 
-/** Below this distance from lock (degrees) the lesson calls the gimbal locked. */
-export const LOCKED_BELOW = 0.5;
+/**
+ * Below this distance from lock (degrees) the lesson calls the gimbal locked: the status, the
+ * panels and the degrees-of-freedom meter all use this one margin (src/equations/euler.ts).
+ */
+export const LOCKED_BELOW = LOCK_MARGIN_DEG;
 /** Below this (degrees) it warns that the gimbal is close to lock. */
 export const NEAR_BELOW = 15;
 
@@ -74,7 +86,9 @@ export function followAngles(
   const raw: EulerAngles = toEuler(q, SEQ);
   const [a, b, g] = raw.map((r) => r / DEG) as [number, number, number];
   if (Math.abs(Math.abs(b) - 90) < 1e-7) {
-    // Locked: α and γ turn about one axis, so only their sum (β = 90°) or difference (β = −90°) is fixed.
+    // Exactly locked: α and γ turn about one axis, so only their sum (β = 90°) or difference
+    // (β = −90°) is fixed. (The tolerance is rounding's, not the lesson's lock margin: within the
+    // margin the angles are still determined, only badly.)
     const keep = previous[0];
     const sign = b > 0 ? 1 : -1;
     const combo = b > 0 ? a + g : g - a;
@@ -95,4 +109,16 @@ export function followAngles(
  */
 export function lostAxisOf(s: GimbalState): Vec3 {
   return rotateVector(fromAxisAngle({ x: 1, y: 0, z: 0 }, s.alpha * DEG), { x: 0, y: 0, z: 1 });
+}
+
+/**
+ * The degrees of freedom the three rings give at `s`: the rank of the map from the three angle
+ * rates to the airplane's angular velocity (its 3×3 Jacobian, from the math module), counted
+ * from its smallest singular value. That value is √2 sin(d/2) at a distance d from lock, so the
+ * rank drops to 2 exactly where the status says locked. `smallest` is shown beside it.
+ */
+export function freedomOf(s: GimbalState): { rank: 2 | 3; smallest: number } {
+  const smallest = singularValues(eulerJacobian(anglesOf(s), SEQ))[2];
+  const threshold = Math.SQRT2 * Math.sin((LOCKED_BELOW * DEG) / 2);
+  return { rank: smallest < threshold ? 2 : 3, smallest };
 }

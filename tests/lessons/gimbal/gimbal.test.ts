@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { ERRATA } from '../../../src/equations';
+import { ERRATA, LOCK_MARGIN_DEG } from '../../../src/equations';
 import { cross, dot3, fromAxisAngle, fromEuler, length, rotateVector } from '../../../src/math';
 import {
   keyPanel,
@@ -10,7 +10,9 @@ import {
   textPanels,
 } from '../../../src/lessons/gimbal/equations';
 import {
+  LOCKED_BELOW,
   followAngles,
+  freedomOf,
   lockDistance,
   lostAxisOf,
   orientationOf,
@@ -194,5 +196,21 @@ describe('the gimbal panels’ TeX', () => {
     const view = lockPanel({ alpha: 20, beta: 90, gamma: 30 });
     expect(view.substituted).toContain('\\begin{aligned}');
     expect(view.symbolic).toContain('&= \\begin{bmatrix} 0 & 0 & 1 \\\\ \\sin(\\alpha + \\gamma)');
+  });
+});
+
+describe('the degrees-of-freedom meter', () => {
+  it('counts 3 away from lock and 2 within the lock margin, for both signs of pitch', () => {
+    expect(freedomOf({ alpha: 20, beta: 30, gamma: 40 }).rank).toBe(3);
+    for (const beta of [90, -90, 90 - LOCKED_BELOW / 2, -90 + LOCKED_BELOW / 2]) {
+      expect(freedomOf({ alpha: 20, beta, gamma: 40 }).rank, `β = ${beta}`).toBe(2);
+    }
+    // Just outside the margin it is 3 again: the meter and the status use one margin.
+    expect(freedomOf({ alpha: 20, beta: 90 - LOCKED_BELOW * 1.5, gamma: 40 }).rank).toBe(3);
+    expect(freedomOf({ alpha: 20, beta: 90, gamma: 40 }).smallest).toBeLessThan(1e-12);
+  });
+
+  it('uses the margin the Euler lesson uses', () => {
+    expect(LOCKED_BELOW).toBe(LOCK_MARGIN_DEG);
   });
 });
