@@ -385,3 +385,36 @@ test('the §3 and §4.1 lessons have no serious accessibility violations in thei
   await openLesson(page, 'euler-matrices', { query: 'theta=30&neg=1&eq=s31-rz&printed=1' });
   expect(await seriousA11yViolations(page)).toEqual([]);
 });
+
+test.describe('gimbal: quaternion mode and presets', () => {
+  test('flies through the lock by quaternion while the read-back angles jump, and the link keeps the mode', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'alpha=17&beta=-80&gamma=11' });
+    await page.getByRole('button', { name: 'Fly by quaternion' }).click();
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('fly=1');
+    const up = page.getByRole('button', { name: 'Pitch up (W)' });
+    const before = await drawnMatrix(page);
+    // Two 5° steps carry the nose from 80° up past the vertical.
+    await up.click();
+    await up.click();
+    await up.focus();
+    await page.keyboard.press('w');
+    const after = await drawnMatrix(page);
+    // The nose (first column) has turned 15°. (The rings, and so the drawing, keep the angles to
+    // the link's 0.01°, which near the lock moves the drawn nose by a few thousandths of a degree.)
+    const noseBefore = [before[0]!, before[3]!, before[6]!];
+    const noseAfter = [after[0]!, after[3]!, after[6]!];
+    const cos = noseBefore.reduce((s, v, i) => s + v * noseAfter[i]!, 0);
+    expect(Math.acos(Math.min(1, cos)) / DEG).toBeCloseTo(15, 1);
+    await expect(page.locator('.gimbal-readback')).toContainText('The rings jumped');
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+
+  test('a preset plays to its attitude: the vertical climb ends locked', async ({ page }) => {
+    await openLesson(page, 'gimbal');
+    await page.getByRole('button', { name: 'Vertical climb (the lock)' }).click();
+    await expect(page.locator('.lock-meter-freedom strong')).toHaveText('2', { timeout: 5000 });
+    expectMatrix(await drawnMatrix(page), reference([0, -90, 0], 'XYZ'), 1e-6);
+  });
+});

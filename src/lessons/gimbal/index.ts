@@ -6,6 +6,7 @@
  */
 import type { Vec3 } from '../../math';
 import { mountEquationPanels } from '../../ui/equation-panel';
+import { controlRow, createButton, createToggle } from '../../ui/controls';
 import { mountLessonText } from '../../ui/lesson-text';
 import type { LessonContext, MountedLesson } from '../types';
 import { createGimbalControls, degreesText, lockStateOf } from './controls';
@@ -13,7 +14,18 @@ import { createLostAxisDemo } from './demo';
 import { keyPanels } from './equations';
 import { parts } from './parts';
 import { createGimbalScene } from './scene';
-import { DEG, freedomOf, lockDistance, lostAxisOf, schema, type GimbalState } from './state';
+import { FLIGHT_STEP_DEG, PRESETS, createFlightControls, fly, presetAt } from './flight';
+import {
+  DEG,
+  followAngles,
+  freedomOf,
+  lockDistance,
+  lostAxisOf,
+  orientationOf,
+  schema,
+  wrapDegrees,
+  type GimbalState,
+} from './state';
 import './style.css';
 
 const METER_TEXT = {
@@ -55,13 +67,75 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   });
   slots.controls.append(...controls.elements);
 
+  // ---------------------------------------------------------------- quaternion mode, presets
+  // The orientation itself while flying: kept exact, while the angles (and the link) round.
+  let flyQ = orientationOf(state);
+  const flight = createFlightControls((m) => {
+    stopAll();
+    const before = [state.alpha, state.beta, state.gamma];
+    flyQ = fly(flyQ, m);
+    const [alpha, beta, gamma] = followAngles(flyQ, [state.alpha, state.beta, state.gamma]);
+    const jump = Math.max(
+      ...[alpha, beta, gamma].map((a, i) => Math.abs(wrapDegrees(a - before[i]!))),
+    );
+    readback =
+      jump > 3 * FLIGHT_STEP_DEG
+        ? `The rings jumped ${degreesText(jump, 0)} for a ${FLIGHT_STEP_DEG}° turn of the airplane: near the lock, the angles read back from q change abruptly although q turned smoothly. The singularity belongs to the three-angle chart, not to the rotation.`
+        : null;
+    update({ alpha, beta, gamma }, undefined, true);
+  });
+  let readback: string | null = null;
+  const flyToggle = createToggle({
+    label: 'Fly by quaternion',
+    pressed: Boolean(state.fly),
+    onChange: (on) => {
+      stopAll();
+      flyQ = orientationOf(state);
+      readback = null;
+      update({ fly: on });
+    },
+  });
+  let stopPreset: (() => void) | null = null;
+  const stopAll = (): void => {
+    stopPreset?.();
+    stopPreset = null;
+    stopDemo();
+  };
+  const presetRow = controlRow(
+    ...PRESETS.map((preset) =>
+      createButton(preset.label, () => {
+        stopAll();
+        const from: GimbalState = { ...state };
+        if (reducedMotion) return update(presetAt(from, preset, 1));
+        let t = 0;
+        stopPreset = stage.animate((dt) => {
+          t = Math.min(1, t + dt / ('roll' in preset ? 2.5 : 1.2));
+          update(presetAt(from, preset, t));
+          if (t < 1) return true;
+          stopPreset = null;
+          return false;
+        });
+      }),
+    ),
+  );
+  presetRow.setAttribute('role', 'group');
+  presetRow.setAttribute('aria-label', 'Presets, played as a flight');
+  slots.controls.append(presetRow, controlRow(flyToggle.element), flight.element);
+
   // ---------------------------------------------------------------- one state, every view
   const round = (v: number) => Math.round(v * 100) / 100;
-  function update(patch: Partial<GimbalState>, demoAxis?: Vec3): void {
+  function update(patch: Partial<GimbalState>, demoAxis?: Vec3, flying = false): void {
     const next = { ...state, ...patch };
     // Slider-sized values in the URL and on screen (the demo produces long decimals).
-    state = { alpha: round(next.alpha), beta: round(next.beta), gamma: round(next.gamma) };
-    url.write(schema, state);
+    state = {
+      alpha: round(next.alpha),
+      beta: round(next.beta),
+      gamma: round(next.gamma),
+      fly: Boolean(next.fly),
+    };
+    // Anything but a flight step sets the orientation from the angles.
+    if (!flying) flyQ = orientationOf(state);
+    url.write(schema, { ...state, fly: Boolean(state.fly) });
     controls.sync(state);
     render(demoAxis);
   }
@@ -89,6 +163,12 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     stage.describe(
       `A 3-axis gimbal: the red outer ring at α = ${degreesText(state.alpha)}, the green middle ring at β = ${degreesText(state.beta)}, the blue inner ring at γ = ${degreesText(state.gamma)}, holding an airplane. ${lock === 'locked' ? 'The gimbal is locked: the inner and outer axles are aligned.' : `${degreesText(distance)} from gimbal lock.`}`,
     );
+    flight.show(Boolean(state.fly));
+    flyToggle.set(Boolean(state.fly));
+    flight.readback(
+      readback ??
+        `Read back from q: α = ${degreesText(state.alpha)}, β = ${degreesText(state.beta)}, γ = ${degreesText(state.gamma)}. Each button turns the airplane ${FLIGHT_STEP_DEG}° about its own axis.`,
+    );
     stage.element.dataset.modelMatrix = scene
       .modelMatrix()
       .map((v) => (Math.abs(v) < 5e-8 ? 0 : v).toFixed(7))
@@ -100,6 +180,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
 
   return {
     dispose() {
+      stopPreset?.();
       demo.stop();
       text.dispose();
       key.dispose();

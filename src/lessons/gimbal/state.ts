@@ -3,8 +3,8 @@
  * outer ring turns about x (α), middle ring about the outer ring's y′ (β) and inner ring about the
  * middle ring's z″ (γ). That is intrinsic X-Y′-Z″, scipy "XYZ": R = R_x(α) R_y(β) R_z(γ) (E10).
  *
- * URL params (LESSON_PARAMS in src/equations/errata.ts): `alpha`, `beta`, `gamma` in degrees, and
- * the panels' own `eq` / `printed`.
+ * URL params (LESSON_PARAMS in src/equations/errata.ts): `alpha`, `beta`, `gamma` in degrees,
+ * `fly` (quaternion mode), and the panels' own `eq` / `printed`.
  */
 import { LOCK_MARGIN_DEG } from '../../equations';
 import {
@@ -17,7 +17,7 @@ import {
   toEuler,
 } from '../../math';
 import type { EulerAngles, Quat, Vec3 } from '../../math';
-import { numberParam } from '../../ui/url-state';
+import { boolParam, numberParam } from '../../ui/url-state';
 
 const angle = (value: number) => numberParam({ default: value, min: -180, max: 180, digits: 2 });
 
@@ -28,12 +28,16 @@ export const schema = {
   beta: angle(30),
   /** Inner ring, about z″ (yaw), degrees. */
   gamma: angle(40),
+  /** Quaternion mode: fly by body-frame increments; the rings follow the angles read back. */
+  fly: boolParam(false),
 };
 
 export interface GimbalState {
   readonly alpha: number;
   readonly beta: number;
   readonly gamma: number;
+  /** Quaternion mode (absent: off). */
+  readonly fly?: boolean;
 }
 
 export const DEG = Math.PI / 180;

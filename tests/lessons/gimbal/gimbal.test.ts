@@ -1,7 +1,16 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { ERRATA, LOCK_MARGIN_DEG } from '../../../src/equations';
-import { cross, dot3, fromAxisAngle, fromEuler, length, rotateVector } from '../../../src/math';
+import {
+  angleBetweenRotations,
+  cross,
+  dot3,
+  fromAxisAngle,
+  fromEuler,
+  length,
+  rotateVector,
+} from '../../../src/math';
+import { PRESETS, fly, presetAt } from '../../../src/lessons/gimbal/flight';
 import {
   keyPanel,
   lockPanel,
@@ -18,7 +27,6 @@ import {
   orientationOf,
   schema,
   wrapDegrees,
-  type GimbalState,
 } from '../../../src/lessons/gimbal/state';
 import { readParams, writeParams } from '../../../src/ui/url-state';
 
@@ -27,8 +35,8 @@ const angle = fc.double({ min: -180, max: 180, noNaN: true });
 const stateArb = fc.record({ alpha: angle, beta: angle, gamma: angle });
 
 describe('the gimbal state', () => {
-  it('round-trips α, β, γ through the URL and ignores an out-of-range angle', () => {
-    const s: GimbalState = { alpha: -12.5, beta: 90, gamma: 179.25 };
+  it('round-trips α, β, γ and quaternion mode through the URL and ignores an out-of-range angle', () => {
+    const s = { alpha: -12.5, beta: 90, gamma: 179.25, fly: true };
     const params = new URLSearchParams();
     writeParams(schema, s, params);
     expect(readParams(schema, params).values).toEqual(s);
@@ -212,5 +220,44 @@ describe('the degrees-of-freedom meter', () => {
 
   it('uses the margin the Euler lesson uses', () => {
     expect(LOCKED_BELOW).toBe(LOCK_MARGIN_DEG);
+  });
+});
+
+describe('flying by quaternion', () => {
+  it('turns about the airplane’s own axes: pitch up raises the nose, whatever the attitude', () => {
+    const nose = (q: Parameters<typeof rotateVector>[0]) => rotateVector(q, { x: 1, y: 0, z: 0 });
+    const level = fromEuler([0, 0, 0], 'XYZ');
+    expect(nose(fly(level, 'pitch-up')).z).toBeGreaterThan(0);
+    expect(nose(fly(level, 'yaw-left')).y).toBeGreaterThan(0);
+    // Rolled 90° right, pitching up swings the nose towards the right wing's old place (−y).
+    const rolled = fromEuler([90 * (Math.PI / 180), 0, 0], 'XYZ');
+    expect(nose(fly(rolled, 'pitch-up')).y).toBeLessThan(0);
+  });
+
+  it('flies straight through the lock while the angles read back jump', () => {
+    let q = fromEuler([0.3, -80 * (Math.PI / 180), 0.2], 'XYZ');
+    let angles: [number, number, number] = [0.3 / (Math.PI / 180), -80, 0.2 / (Math.PI / 180)];
+    let biggest = 0;
+    for (let i = 0; i < 4; i++) {
+      const next = fly(q, 'pitch-up');
+      // Every step is the same 5° turn of the airplane...
+      expect(angleBetweenRotations(q, next)).toBeCloseTo(5 * (Math.PI / 180), 12);
+      q = next;
+      const read = followAngles(q, angles);
+      biggest = Math.max(biggest, ...read.map((a, k) => Math.abs(wrapDegrees(a - angles[k]!))));
+      angles = read;
+    }
+    // ...but passing β = −90° the rings swing far further than 5°.
+    expect(biggest).toBeGreaterThan(45);
+  });
+
+  it('plays a preset to its attitude, and the barrel roll turns the outer ring a whole turn', () => {
+    const from = { alpha: 20, beta: 30, gamma: 40 };
+    const vertical = PRESETS.find((p) => p.id === 'vertical')!;
+    expect(presetAt(from, vertical, 1)).toEqual({ alpha: 0, beta: -90, gamma: 0 });
+    expect(presetAt(from, vertical, 0)).toEqual(from);
+    const barrel = PRESETS.find((p) => p.id === 'barrel')!;
+    const mid = presetAt({ alpha: 0, beta: 0, gamma: 0 }, barrel, 0.5);
+    expect(Math.abs(mid.alpha)).toBeCloseTo(180, 6);
   });
 });
