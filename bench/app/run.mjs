@@ -9,7 +9,8 @@
  *    times clicks alternating between the buttons labelled A and B; `--query=id:k=v&…` opens
  *    lesson `id` with those link settings.
  *  - animation: frame-to-frame times (p50/p95) and main-thread busy time per frame while the
- *    lesson's Play button runs, if it has one, and the frames per second the worker drew.
+ *    lesson's Play button runs, if it has one, or the button `--anim=id:label:seconds` names
+ *    (a preset), and the frames per second the worker drew.
  *  - bytes: gzipped bytes transferred by a first visit (fresh browser context, empty cache).
  */
 import { spawnSync } from 'node:child_process';
@@ -30,6 +31,16 @@ const buttonPairs = args
 // `--query=rotation-proof:nonpure=1`: open a lesson with these link settings.
 const queries = new Map(
   args.filter((a) => a.startsWith('--query=')).map((a) => a.slice(8).split(/:(.*)/s).slice(0, 2)),
+);
+// `--anim=gimbal:Barrel roll:2.4`: time the animation of that button (for `seconds`) instead of
+// the lesson's Play button: a preset that plays as a flight.
+const animButtons = new Map(
+  args
+    .filter((a) => a.startsWith('--anim='))
+    .map((a) => {
+      const [lesson, label, seconds] = a.slice(7).split(':');
+      return [lesson, { label, seconds: Number(seconds ?? 4) }];
+    }),
 );
 const only = args
   .find((a) => a.startsWith('--only='))
@@ -300,22 +311,26 @@ for (const id of ids.filter((x) => !only || only.includes(x))) {
       spread: p95s.length > 1 ? `${ms(Math.min(...p95s))}–${ms(Math.max(...p95s))}` : '',
     });
   }
-  const play = page
-    .locator('.lesson-controls button[aria-pressed], .lesson-controls button')
-    .filter({ hasText: /play/i })
-    .first();
+  const animButton = animButtons.get(id);
+  const play = animButton
+    ? page.locator('article button').filter({ hasText: animButton.label }).first()
+    : page
+        .locator('.lesson-controls button[aria-pressed], .lesson-controls button')
+        .filter({ hasText: /play/i })
+        .first();
   if ((await play.count()) > 0) {
     // Hold the element itself: its label changes to "Pause" once it plays.
     const button = await play.elementHandle();
     const pressed = await button.getAttribute('aria-pressed');
     if (pressed !== 'true') await button.click();
-    await page.waitForTimeout(300);
+    // A preset is over in a few seconds: time it from its start.
+    await page.waitForTimeout(animButton ? 50 : 300);
     const drawn = () =>
       page.locator('.lesson-figure .stage').evaluate((stage) => Number(stage.dataset.frames ?? 0));
     const drawnBefore = await drawn();
     const since = performance.now();
     await browser.startTracing(page, { categories: LIGHT_CATEGORIES });
-    const intervals = await page.evaluate(frameIntervals, 4);
+    const intervals = await page.evaluate(frameIntervals, animButton?.seconds ?? 4);
     const { tasks } = parseTrace(await browser.stopTracing());
     // Frames that reached the canvas (drawn by the render worker), per second.
     row.drawnFps = ((await drawn()) - drawnBefore) / ((performance.now() - since) / 1000);
@@ -370,7 +385,9 @@ console.log(
 );
 console.log('');
 print(header, table);
-console.log('anim = while the lesson’s Play button runs (– = the lesson has no Play button).');
+console.log(
+  'anim = while the lesson’s Play button runs, or the button --anim names (– = neither).',
+);
 console.log('');
 console.log(
   `Input cost: main-thread CPU per control input, ${runs} inputs 120 ms apart${repeat > 1 ? `, median of ${repeat} runs (range of the p95s)` : ''}.`,

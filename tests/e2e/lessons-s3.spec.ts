@@ -334,6 +334,27 @@ test.describe('lesson gimbal', () => {
     await expect(alpha).toHaveValue(paused);
   });
 
+  test('at the lock the demo swings the rings at their motors’ speed instead of jumping', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'alpha=20&beta=90&gamma=30' });
+    const alpha = page.locator('.lesson-controls input[type="range"]').first();
+    await page.getByRole('button', { name: 'Turn about the lost axis' }).click();
+    await expect(page.locator('.lock-meter-text')).toContainText('as fast as their motors can');
+    // Sampled every 100 ms, α moves by at most 240°/s · 0.1 s (plus a frame), never 90° at once.
+    let last = Number(await alpha.inputValue());
+    let biggest = 0;
+    for (let i = 0; i < 8; i += 1) {
+      await page.waitForTimeout(100);
+      const now = Number(await alpha.inputValue());
+      const step = Math.abs(((now - last + 540) % 360) - 180);
+      biggest = Math.max(biggest, step);
+      last = now;
+    }
+    expect(biggest).toBeGreaterThan(0);
+    expect(biggest).toBeLessThan(60);
+  });
+
   test('does not start the demo by itself under reduced motion', async ({ browser }) => {
     const context = await browser.newContext({ reducedMotion: 'reduce' });
     const page = await context.newPage();

@@ -11,6 +11,12 @@ import { DEG, followAngles, lostAxisOf, orientationOf, type GimbalState } from '
 /** One turn there and back every 4 s, 30° each way. */
 const DEMO_PERIOD = 4;
 const DEMO_AMPLITUDE = 30 * DEG;
+/**
+ * How fast a ring's motor turns, degrees per second. Near lock, following the airplane asks α and
+ * γ to change faster than that (at lock, by 90° at once): the rings then swing at this speed and
+ * lag behind, which is what the jump means for a real gimbal.
+ */
+export const RING_SPEED = 240;
 
 export interface LostAxisDemo {
   start(from: GimbalState): void;
@@ -19,6 +25,8 @@ export interface LostAxisDemo {
   readonly running: boolean;
   /** How far the outer (α) and inner (γ) rings have swung so far, in degrees. */
   readonly swing: { readonly alpha: number; readonly gamma: number };
+  /** How far the rings still are from the angles that would follow the airplane, degrees. */
+  readonly lag: number;
 }
 
 /** Under reduced motion: the turn in 15° steps, one every half second, once there and back. */
@@ -35,6 +43,7 @@ export function createLostAxisDemo(
 ): LostAxisDemo {
   let stop: (() => void) | null = null;
   let swing = { alpha: 0, gamma: 0 };
+  let lag = 0;
   return {
     start(from) {
       stop?.();
@@ -47,6 +56,7 @@ export function createLostAxisDemo(
       swing = { alpha: 0, gamma: 0 };
       let held = 0;
       let index = -1;
+      lag = 0;
       stop = stage.animate((dt) => {
         t += dt;
         let phi: number;
@@ -64,16 +74,31 @@ export function createLostAxisDemo(
         } else {
           phi = DEMO_AMPLITUDE * Math.sin((2 * Math.PI * t) / DEMO_PERIOD);
         }
-        const next = followAngles(multiply(fromAxisAngle(n, phi), q0), prev);
+        const wanted = followAngles(multiply(fromAxisAngle(n, phi), q0), prev);
         // Unwrap so the swing counts the rings' real travel, not a jump at ±180°.
         const unwrap = (a: number, b: number) => b + ((((a - b + 180) % 360) + 360) % 360) - 180;
-        const alpha = unwrap(next[0], prev[0]);
-        const gamma = unwrap(next[2], prev[2]);
+        // Each ring turns towards its angle at most RING_SPEED: a jump shows as a fast swing, and
+        // the rings (and the airplane they carry) lag behind the turn asked for. Still steps
+        // (reduced motion) go at once.
+        const limit = options.reducedMotion ? Infinity : RING_SPEED * dt;
+        const toward = (want: number, was: number): number => {
+          const target = unwrap(want, was);
+          return was + Math.max(-limit, Math.min(limit, target - was));
+        };
+        const alpha = toward(wanted[0], prev[0]);
+        const beta = toward(wanted[1], prev[1]);
+        const gamma = toward(wanted[2], prev[2]);
+        lag = Math.max(
+          Math.abs(unwrap(wanted[0], alpha) - alpha),
+          Math.abs(unwrap(wanted[2], gamma) - gamma),
+        );
+        const next: [number, number, number] = [alpha, beta, gamma];
         lo = { alpha: Math.min(lo.alpha, alpha), gamma: Math.min(lo.gamma, gamma) };
         hi = { alpha: Math.max(hi.alpha, alpha), gamma: Math.max(hi.gamma, gamma) };
         swing = { alpha: hi.alpha - lo.alpha, gamma: hi.gamma - lo.gamma };
-        prev = [alpha, next[1], gamma];
-        step({ alpha: next[0], beta: next[1], gamma: next[2] }, n);
+        prev = [alpha, beta, gamma];
+        const wrap = (a: number) => ((((a + 180) % 360) + 360) % 360) - 180;
+        step({ alpha: wrap(next[0]), beta: next[1], gamma: wrap(next[2]) }, n);
         return true;
       });
     },
@@ -88,6 +113,9 @@ export function createLostAxisDemo(
     },
     get swing() {
       return swing;
+    },
+    get lag() {
+      return lag;
     },
   };
 }

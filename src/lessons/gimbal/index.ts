@@ -10,7 +10,7 @@ import { controlRow, createButton, createToggle } from '../../ui/controls';
 import { mountLessonText } from '../../ui/lesson-text';
 import type { LessonContext, MountedLesson } from '../types';
 import { createGimbalControls, degreesText, lockStateOf } from './controls';
-import { createLostAxisDemo } from './demo';
+import { RING_SPEED, createLostAxisDemo } from './demo';
 import { keyPanels } from './equations';
 import { parts } from './parts';
 import { createGimbalScene } from './scene';
@@ -156,7 +156,9 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     controls.meter(
       distance,
       demo.running
-        ? `The rings have swung α through ${degreesText(swing.alpha, 0)} and γ through ${degreesText(swing.gamma, 0)} to follow a 60° turn.`
+        ? demo.lag > 1
+          ? `The rings are swinging as fast as their motors can (${RING_SPEED}° a second) and are still ${degreesText(demo.lag, 0)} behind: near the lock, following a slow turn asks α and γ to change almost at once.`
+          : `The rings have swung α through ${degreesText(swing.alpha, 0)} and γ through ${degreesText(swing.gamma, 0)} to follow a 60° turn.`
         : METER_TEXT[lock],
       freedomOf(state),
     );
