@@ -6,7 +6,12 @@
  * updated as the controls move; it catches up, with a patch of its numbers, when it is shown.
  */
 import type { EquationView } from '../equations';
-import { mountEquationPanels, type EquationPanels, type PanelsOptions } from './equation-panel';
+import {
+  mountEquationPanels,
+  type EquationPanels,
+  type PanelMode,
+  type PanelsOptions,
+} from './equation-panel';
 import './panel-deck.css';
 
 export interface PanelDeck<S> {
@@ -65,12 +70,26 @@ export function mountPanelDeck<S>(
     element.append(card);
     cards.set(key, { element: card, panels: null, stale: false });
   }
+  // One form for the whole deck: Symbolic on one line stays Symbolic on the next.
+  let mode: PanelMode | undefined = options.panels?.mode;
+  // The link's `eq` belongs to the first card only: each later one would scroll to itself.
+  let linked = false;
   const mount = (card: Card<S>, key: string): void => {
+    const panels: PanelsOptions = {
+      ...options.panels,
+      url: linked ? undefined : options.panels?.url,
+      mode,
+      onChange: (change) => {
+        mode = change.mode;
+        options.panels?.onChange?.(change);
+      },
+    };
+    linked = true;
     card.panels = mountEquationPanels(
       card.element,
       (s: S) => options.build(s, key),
       latest,
-      options.panels,
+      panels,
     );
     card.stale = false;
   };
@@ -87,10 +106,13 @@ export function mountPanelDeck<S>(
     }
     card.element.classList.add('is-current');
     if (!card.panels) mount(card, key);
-    else if (card.stale) {
-      card.stale = false;
-      // Now, not when it scrolls into view: it is already on screen as it appears.
-      card.panels.update(latest, true);
+    else {
+      if (mode) for (const panel of card.panels.panels) panel.setMode(mode);
+      if (card.stale) {
+        card.stale = false;
+        // Now, not when it scrolls into view: it is already on screen as it appears.
+        card.panels.update(latest, true);
+      }
     }
   };
   show(current);

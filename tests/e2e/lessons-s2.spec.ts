@@ -245,6 +245,17 @@ test.describe('rotation-proof lesson', () => {
 
   const stepPanel = (page: Page) => page.locator('.rp-step-panel .is-current figure.eqp');
 
+  test('a line shown in symbols stays in symbols on the next step', async ({ page }) => {
+    await openLesson(page, 'rotation-proof', { query: 'case=2&step=1' });
+    await stepPanel(page).getByRole('button', { name: 'Symbolic' }).click();
+    await page.getByRole('button', { name: 'Next step →' }).click();
+    await expect(stepPanel(page)).toContainText('Case 2, line 2 of 6');
+    await expect(stepPanel(page).getByRole('button', { name: 'Symbolic' })).toHaveAttribute(
+      'aria-pressed',
+      'true',
+    );
+  });
+
   test('Next and Previous step walk through a case: the panel, its check, the figure and the URL follow', async ({
     page,
   }) => {

@@ -170,6 +170,12 @@ test.describe('lesson euler-matrices', () => {
     expectMatrix(await drawnMatrix(page), reference([30, 50, 70], 'ZXZ'));
   });
 
+  test('changing the order mid-walk keeps the turns shown one by one', async ({ page }) => {
+    await openLesson(page, 'euler-matrices', { query: 'step=1' });
+    await page.getByLabel('Order of the three turns').selectOption('XYZ');
+    await expect(page.locator('.scene-label.turn-axis-label')).toContainText('turn 2: β about y′');
+  });
+
   test('playing the three turns ends on the whole rotation, at once under reduced motion too', async ({
     browser,
   }) => {

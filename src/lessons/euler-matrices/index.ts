@@ -157,8 +157,13 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     // Stepping by hand stops a playback; a step set by the playback itself does not.
     if (made !== null && patch.step !== undefined && patch.step !== Math.floor(made)) endPlay();
     if (patch.step !== undefined && patch.step < STEP_MAX) walked = true;
-    // New angles all at once (a reset, a typed rotation) or a new sequence start a new walk.
-    else if (made === null && ('seq' in patch || ('phi' in patch && 'psi' in patch)))
+    // New angles all at once (a reset, a typed rotation) or a new sequence start a new walk, once
+    // the current one is over: mid-walk, the turns made so far keep their ghosts.
+    else if (
+      made === null &&
+      (patch.step ?? state.step) >= STEP_MAX &&
+      ('seq' in patch || ('phi' in patch && 'psi' in patch))
+    )
       walked = false;
     state = { ...state, ...patch };
     url.write(schema, state);

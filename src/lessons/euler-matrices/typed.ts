@@ -56,17 +56,19 @@ export function parseRotation(text: string): TypedRotation {
       ok: false,
       message: `This has ${values.length} number${values.length === 1 ? '' : 's'}: type 9 (a rotation matrix, row by row) or 4 (a quaternion w, x, y, z).`,
     };
+  // Orthogonality first: a mirror is orthogonal with det R = −1, while a matrix that is not
+  // orthogonal at all needs its entries fixed, whatever the sign of its determinant.
   const det = determinant(values);
-  if (det < 0)
-    return {
-      ok: false,
-      message: `det R = ${fixed(det)}: this matrix mirrors space, so it is not a rotation (a rotation has det R = +1). Change the sign of one row.`,
-    };
   const error = orthogonalityError(values);
   if (error > TYPED_ORTHOGONALITY || det === 0)
     return {
       ok: false,
       message: `RᵀR differs from I by up to ${fixed(error, 4)}: the rows of a rotation matrix are unit length and at right angles. Check the entries, or type them to more decimals.`,
+    };
+  if (det < 0)
+    return {
+      ok: false,
+      message: `det R = ${fixed(det)}: this matrix mirrors space, so it is not a rotation (a rotation has det R = +1). Change the sign of one row.`,
     };
   return { ok: true, q: fromMatrix(values), kind: 'matrix' };
 }

@@ -52,10 +52,11 @@ export function presetAt(from: GimbalState, preset: Preset, t: number): GimbalSt
   const mix = (a: number, b: number) => a + (short(a, b) - a) * ease;
   const roll = 'roll' in preset ? 360 * ease : 0;
   const wrap = (a: number) => ((((a + 180) % 360) + 360) % 360) - 180;
+  // The short way round can pass ±180°: every angle comes back into the sliders' (−180°, 180°].
   return {
     alpha: wrap(mix(from.alpha, preset.to.alpha) + roll),
-    beta: mix(from.beta, preset.to.beta),
-    gamma: mix(from.gamma, preset.to.gamma),
+    beta: wrap(mix(from.beta, preset.to.beta)),
+    gamma: wrap(mix(from.gamma, preset.to.gamma)),
   };
 }
 

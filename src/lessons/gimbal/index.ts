@@ -44,6 +44,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const text = mountLessonText(slots.text, parts, state, { url });
   const key = mountEquationPanels(slots.keyPanels, keyPanels, state, { url });
 
+  let stopPreset: (() => void) | null = null;
   const demo = createLostAxisDemo(stage, (angles, axis) => update(angles, axis), {
     reducedMotion,
     ended: () => {
@@ -59,10 +60,13 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const controls = createGimbalControls(state, {
     set: (patch) => update(patch),
     startDemo: () => {
+      stopPreset?.();
+      stopPreset = null;
       demo.start(state);
       controls.demoToggle.set(true);
     },
-    stopDemo,
+    // Any control stops what is playing, a preset as well as the demo.
+    stopDemo: () => stopAll(),
     state: () => state,
   });
   slots.controls.append(...controls.elements);
@@ -95,7 +99,6 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       update({ fly: on });
     },
   });
-  let stopPreset: (() => void) | null = null;
   const stopAll = (): void => {
     stopPreset?.();
     stopPreset = null;
@@ -133,8 +136,12 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       gamma: round(next.gamma),
       fly: Boolean(next.fly),
     };
-    // Anything but a flight step sets the orientation from the angles.
-    if (!flying) flyQ = orientationOf(state);
+    // Anything but a flight step sets the orientation from the angles, and the read-back line
+    // goes back to the angles.
+    if (!flying) {
+      flyQ = orientationOf(state);
+      readback = null;
+    }
     url.write(schema, { ...state, fly: Boolean(state.fly) });
     controls.sync(state);
     render(demoAxis);

@@ -171,6 +171,9 @@ describe('a typed rotation', () => {
     const sheared = parseRotation('1 0.2 0, 0 1 0, 0 0 1');
     expect(sheared.ok).toBe(false);
     if (!sheared.ok) expect(sheared.message).toContain('RᵀR differs from I by up to 0.2000');
+    // Not orthogonal at all: the entries need fixing, whatever the sign of det.
+    const skew = parseRotation('1 2 3, 4 5 6, 7 8 10');
+    expect(!skew.ok && skew.message).toContain('RᵀR differs from I');
     const short = parseRotation('1 2 3');
     expect(!short.ok && short.message).toContain('This has 3 numbers');
     const word = parseRotation('1, two, 0, 0');

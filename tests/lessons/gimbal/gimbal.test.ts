@@ -256,6 +256,8 @@ describe('flying by quaternion', () => {
     const vertical = PRESETS.find((p) => p.id === 'vertical')!;
     expect(presetAt(from, vertical, 1)).toEqual({ alpha: 0, beta: -90, gamma: 0 });
     expect(presetAt(from, vertical, 0)).toEqual(from);
+    // The short way from β = 100° to −90° passes 180°: it still ends inside the slider's range.
+    expect(presetAt({ alpha: 0, beta: 100, gamma: 0 }, vertical, 1).beta).toBe(-90);
     const barrel = PRESETS.find((p) => p.id === 'barrel')!;
     const mid = presetAt({ alpha: 0, beta: 0, gamma: 0 }, barrel, 0.5);
     expect(Math.abs(mid.alpha)).toBeCloseTo(180, 6);
