@@ -184,7 +184,12 @@ export function createEulerScene(stage: Stage): EulerScene {
         const at = bodyDirs[g.next.axis]!.clone().multiplyScalar(1.42);
         ghost.label.position.copy(at);
         setText(ghost.label.element, g.next.label);
-        ghost.label.element.style.color = colors[g.next.axis]!;
+        // style.color reads back as rgb(…): compare with what was set, not with the style.
+        const color = colors[g.next.axis]!;
+        if (ghost.label.element.dataset.color !== color) {
+          ghost.label.element.dataset.color = color;
+          ghost.label.element.style.color = color;
+        }
       }
     });
     turnArrow.object.visible = view.turnAxis !== null;

@@ -290,8 +290,12 @@ export function createProofScene(stage: Stage): ProofScene {
         const d = v3(a.to, k).sub(v3(a.from, k));
         arrow.set(d, from);
         setText(label.element, a.label);
-        if (label.element.style.color !== COLORS.terms[i % 2])
-          label.element.style.color = COLORS.terms[i % 2]!;
+        // style.color reads back as rgb(…), never as the hex written: remember what was set.
+        const color = COLORS.terms[i % 2]!;
+        if (label.element.dataset.color !== color) {
+          label.element.dataset.color = color;
+          label.element.style.color = color;
+        }
         // Beside the arrow, pushed across it on screen, first to the side away from the middle
         // of the whole chain (outside the shape the terms draw), and never over another label.
         const off = new THREE.Vector3().crossVectors(d, view);
