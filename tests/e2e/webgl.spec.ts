@@ -243,7 +243,9 @@ test('caps the pixel ratio at 2 on a high-density screen', async ({ browser }) =
   await context.close();
 });
 
-test('the Reset view button brings the camera back after the view is turned', async ({ page }) => {
+test('the Reset view button brings the camera back after the view is turned', async ({
+  page,
+}, testInfo) => {
   await openLesson(page, LESSONS[0]!.id);
   const canvas = page.locator('.lesson-figure canvas');
   await page.mouse.move(0, 0);
@@ -272,9 +274,24 @@ test('the Reset view button brings the camera back after the view is turned', as
   await page.mouse.up();
   // Frames arrive from the render worker a little after the page's own: wait for them.
   await expect.poll(async () => (await page.screenshot({ clip })).equals(start)).toBe(false);
+  const turned = await page.screenshot({ clip });
   await page.getByRole('button', { name: 'Reset view' }).click();
   await page.mouse.move(0, 0);
-  await expect
-    .poll(async () => (await page.screenshot({ clip })).equals(start), { timeout: 15_000 })
-    .toBe(true);
+  let restored = turned;
+  try {
+    await expect
+      .poll(
+        async () => {
+          restored = await page.screenshot({ clip });
+          return restored.equals(start);
+        },
+        { timeout: 15_000 },
+      )
+      .toBe(true);
+  } catch (error) {
+    // It has failed about once in five CI runs and never when run alone: keep the pictures.
+    for (const [name, body] of Object.entries({ start, turned, restored }))
+      await testInfo.attach(`${name}.png`, { body, contentType: 'image/png' });
+    throw error;
+  }
 });
