@@ -1,7 +1,8 @@
 /**
  * A deck of equation panels of which one card shows at a time: the lines of a proof, stepped
- * through with Previous and Next. The cards not on show stay laid out, hidden and out of the flow
- * (panel-deck.css), so a step moves two boxes and repaints: no KaTeX render, no new DOM. Cards are
+ * through with Previous and Next. All cards stay laid out in one grid cell, the others hidden
+ * (panel-deck.css), so a step changes which card is visible and repaints: no layout of the deck
+ * or of the text below it, no KaTeX render, no new DOM. Cards are
  * built when first needed or in idle time after mount, and a card that is not on show is not
  * updated as the controls move; it catches up, with a patch of its numbers, when it is shown.
  */
@@ -50,12 +51,6 @@ export function mountPanelDeck<S>(
     readonly build: (state: S, key: string) => readonly EquationView[];
     readonly initial: S;
     readonly panels?: PanelsOptions;
-    /**
-     * The group of a card (a case of the proof): the deck is as tall as the current group's
-     * tallest card. Cards of other groups stay laid out, at no height, so a new group only
-     * repaints too.
-     */
-    readonly groupOf?: (key: string) => string;
   },
 ): PanelDeck<S> {
   const element = document.createElement('div');
@@ -95,15 +90,9 @@ export function mountPanelDeck<S>(
   };
 
   let current = options.keyOf(latest);
-  const groupOf = options.groupOf ?? (() => '');
-  let group: string | null = null;
   const show = (key: string): void => {
     const card = cards.get(key);
     if (!card) return;
-    if (groupOf(key) !== group) {
-      group = groupOf(key);
-      for (const [k, c] of cards) c.element.classList.toggle('is-away', groupOf(k) !== group);
-    }
     card.element.classList.add('is-current');
     if (!card.panels) mount(card, key);
     else {

@@ -145,18 +145,6 @@ export function createProofControls(
   const stepHost = document.createElement('div');
   stepHost.className = 'rp-step-panel';
   casePanel.append(note, stepRow, stepHost);
-  // The box keeps the height of the tallest line of the case seen so far: stepping back and forth
-  // then moves neither the buttons' neighbours nor the text under the walk.
-  let tallest = 0;
-  let tallestCase: ProofCase = initial.case;
-  const sizes = new ResizeObserver(([entry]) => {
-    const height = entry?.borderBoxSize[0]?.blockSize ?? 0;
-    if (height > tallest + 0.5) {
-      tallest = height;
-      stepHost.style.minHeight = `${Math.ceil(height)}px`;
-    }
-  });
-  sizes.observe(stepHost);
 
   // ---------------------------------------------------------------- θ, and Play
   const thetaSlider = createSlider({
@@ -328,11 +316,6 @@ export function createProofControls(
       if (b.tabIndex !== (on ? 0 : -1)) b.tabIndex = on ? 0 : -1;
     });
     setAttr(casePanel, 'aria-labelledby', `${panelId}-tab-${state.case}`);
-    if (state.case !== tallestCase) {
-      tallestCase = state.case;
-      tallest = 0;
-      stepHost.style.minHeight = '';
-    }
     const steps = STEP_COUNTS[state.case];
     stepper.set(state.step, steps, 'Line');
     setAttr(negate, 'aria-pressed', String(state.neg));
@@ -360,7 +343,6 @@ export function createProofControls(
     show,
     stop: () => {
       stop();
-      sizes.disconnect();
     },
   };
 }
