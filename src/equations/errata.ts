@@ -74,7 +74,15 @@ export const LESSON_PARAMS: Readonly<Record<LessonId, Readonly<Record<string, st
     psi: 'ψ in degrees (§3.2)',
     neg: '1 to turn the model by −q instead of q (§3.3.4)',
   },
-  gimbal: { alpha: 'α in degrees', beta: 'β in degrees', gamma: 'γ in degrees' },
+  gimbal: {
+    alpha: 'α in degrees (order XYZ)',
+    beta: 'β in degrees (order XYZ)',
+    gamma: 'γ in degrees (order XYZ)',
+    order: 'XYZ (the paper’s) or ZYX (aircraft: yaw, pitch, roll)',
+    yaw: 'ψ in degrees (order ZYX)',
+    pitch: 'θ in degrees (order ZYX)',
+    roll: 'φ in degrees (order ZYX)',
+  },
   slerp: { q0: 'quaternion w,x,y,z', q1: 'quaternion w,x,y,z', t: 't in [0, 1]' },
 };
 

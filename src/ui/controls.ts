@@ -46,6 +46,8 @@ export interface Slider {
   readonly input: HTMLInputElement;
   /** Sets the value without calling onInput (for state coming from elsewhere). */
   set(value: number): void;
+  /** Renames it (a lesson's convention switch renames its angles); its value is kept. */
+  setLabel(text: string): void;
   readonly value: number;
 }
 
@@ -219,6 +221,7 @@ export function createSlider(options: SliderOptions): Slider {
     element,
     input,
     set,
+    setLabel: (text) => setText(label, text),
     get value() {
       return current;
     },

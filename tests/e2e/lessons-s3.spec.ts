@@ -287,6 +287,46 @@ test.describe('lesson gimbal', () => {
     expectMatrix(await drawnMatrix(page), reference([20, 30, 40], 'XYZ'));
   });
 
+  test('the aircraft order rebuilds the rings as yaw, pitch, roll and keeps the airplane where it was', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'alpha=20&beta=30&gamma=40' });
+    const before = await drawnMatrix(page);
+    await page.getByLabel('Convention (the outer ring is the first turn)').selectOption('ZYX');
+    await expect(page.getByRole('slider', { name: /ψ: outer ring about z \(yaw\)/ })).toBeVisible();
+    await expect(
+      page.getByRole('slider', { name: /θ: middle ring about y′ \(pitch\)/ }),
+    ).toBeVisible();
+    await expect(
+      page.getByRole('slider', { name: /φ: inner ring about x″ \(roll\)/ }),
+    ).toBeVisible();
+    await expect(page.locator('[data-eq="key-r"]')).toContainText('ψ');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('order=ZYX');
+    const hash = await page.evaluate(() => location.hash);
+    expect(hash).toMatch(/yaw=/);
+    expect(hash).not.toMatch(/alpha=/);
+    // The same airplane, now held by rings in the other order.
+    expectMatrix(await drawnMatrix(page), before, 2e-4);
+    const params = new URLSearchParams(hash.split('?')[1]);
+    const angles = ['yaw', 'pitch', 'roll'].map((k) => Number(params.get(k) ?? 'NaN'));
+    expectMatrix(before, reference(angles, 'ZYX'), 2e-4);
+  });
+
+  test('in the aircraft order the gimbal locks at θ = 90°, where ψ and φ turn about one axis', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'order=ZYX&yaw=20&pitch=90&roll=30' });
+    expectMatrix(await drawnMatrix(page), reference([20, 90, 30], 'ZYX'));
+    const meter = page.locator('.lock-meter');
+    await expect(meter.locator('.lock-meter-freedom strong')).toHaveText('2');
+    await expect(meter).toContainText('ψ (the red outer ring) and φ (the blue inner ring)');
+    await expect(meter).toContainText('within 0.5° of θ = ±90°');
+    await expect(page.getByRole('button', { name: 'Lock: θ = 90°' })).toHaveAttribute(
+      'aria-pressed',
+      'true',
+    );
+  });
+
   test('at β = 90° turning α or γ by the same amount does the same thing', async ({ page }) => {
     await openLesson(page, 'gimbal', { query: 'alpha=20&beta=90&gamma=30' });
     const start = await drawnMatrix(page);

@@ -5,13 +5,25 @@
 import {
   controlRow,
   createButton,
+  createSelect,
   createSlider,
   createToggle,
   type Slider,
   type Toggle,
 } from '../../ui/controls';
 import { setAttr, setText } from '../../ui/text';
-import { DEG, LOCKED_BELOW, NEAR_BELOW, type GimbalState } from './state';
+import {
+  CONVENTIONS,
+  DEG,
+  LOCKED_BELOW,
+  NEAR_BELOW,
+  ORDERS,
+  conventionOf,
+  defaultAngles,
+  type Convention,
+  type GimbalOrder,
+  type GimbalState,
+} from './state';
 
 export const degreesText = (v: number, digits = 1): string =>
   `${Number(v.toFixed(digits))}°`.replace(/^-/, '\u2212');
@@ -40,7 +52,13 @@ export interface GimbalControlHandlers {
   readonly stopDemo: () => void;
   /** The current state, for the lock switch's memory of β. */
   readonly state: () => GimbalState;
+  /** The convention selector changed: the airplane keeps its orientation, the rings re-read it. */
+  readonly order: (order: GimbalOrder) => void;
 }
+
+/** A slider's label: the angle, its ring, its axis and its role, as the convention names them. */
+const sliderLabel = (c: Convention, i: 0 | 1 | 2): string =>
+  `${c.names[i]}: ${['outer', 'middle', 'inner'][i]} ring about ${c.primed[i]} (${c.roles[i]})`;
 
 export function createGimbalControls(
   initial: GimbalState,
@@ -62,15 +80,25 @@ export function createGimbalControls(
     slider.element.classList.add(ring);
     return slider;
   };
+  const initialConvention = conventionOf(initial);
   const sliders = {
-    alpha: sliderFor('alpha', 'α: outer ring about x (roll)', 'ring-outer'),
-    beta: sliderFor('beta', 'β: middle ring about y′ (pitch)', 'ring-middle'),
-    gamma: sliderFor('gamma', 'γ: inner ring about z″ (yaw)', 'ring-inner'),
+    alpha: sliderFor('alpha', sliderLabel(initialConvention, 0), 'ring-outer'),
+    beta: sliderFor('beta', sliderLabel(initialConvention, 1), 'ring-middle'),
+    gamma: sliderFor('gamma', sliderLabel(initialConvention, 2), 'ring-inner'),
   };
+  const orderSelect = createSelect<GimbalOrder>({
+    label: 'Convention (the outer ring is the first turn)',
+    options: ORDERS.map((order) => ({ value: order, label: CONVENTIONS[order].title })),
+    value: initialConvention.order,
+    onChange: (order) => {
+      on.stopDemo();
+      on.order(order);
+    },
+  });
 
   let unlockBeta = initial.beta === 90 ? 30 : initial.beta;
   const lockToggle = createToggle({
-    label: 'Lock: β = 90°',
+    label: `Lock: ${initialConvention.names[1]} = 90°`,
     pressed: initial.beta === 90,
     onChange: (pressed) => {
       on.stopDemo();
@@ -90,7 +118,7 @@ export function createGimbalControls(
   demoToggle.element.setAttribute('aria-describedby', 'gimbal-demo-hint');
   const resetButton = createButton('Reset', () => {
     on.stopDemo();
-    on.set({ alpha: 20, beta: 30, gamma: 40 });
+    on.set(defaultAngles(conventionOf(on.state()).order));
   });
 
   const meterBox = document.createElement('div');
@@ -121,7 +149,9 @@ export function createGimbalControls(
   freedomLine.append('Degrees of freedom: ', freedomValue, ' ', freedomWhy);
   const margin = document.createElement('p');
   margin.className = 'lock-meter-margin';
-  margin.textContent = `Locked means within ${LOCKED_BELOW}° of β = ±90°, here and in every panel.`;
+  const marginText = (c: Convention): string =>
+    `Locked means within ${LOCKED_BELOW}° of ${c.names[1]} = ±90°, here and in every panel.`;
+  margin.textContent = marginText(initialConvention);
   meterBox.append(meterHead, meter, meterText, freedomLine, margin);
 
   const demoHint = document.createElement('p');
@@ -131,6 +161,7 @@ export function createGimbalControls(
     'Turns the airplane 30° each way about the lost axis and shows the ring angles that follow it.';
 
   const elements = [
+    orderSelect.element,
     sliders.alpha.element,
     sliders.beta.element,
     sliders.gamma.element,
@@ -138,10 +169,21 @@ export function createGimbalControls(
     demoHint,
     meterBox,
   ];
+  let shownOrder = initialConvention.order;
   return {
     elements,
     demoToggle,
     sync(state) {
+      const c = conventionOf(state);
+      if (orderSelect.value !== c.order || shownOrder !== c.order) {
+        shownOrder = c.order;
+        orderSelect.set(c.order);
+        sliders.alpha.setLabel(sliderLabel(c, 0));
+        sliders.beta.setLabel(sliderLabel(c, 1));
+        sliders.gamma.setLabel(sliderLabel(c, 2));
+        setText(lockToggle.element, `Lock: ${c.names[1]} = 90°`);
+        setText(margin, marginText(c));
+      }
       sliders.alpha.set(state.alpha);
       sliders.beta.set(state.beta);
       sliders.gamma.set(state.gamma);

@@ -6,7 +6,7 @@
 import { fromAxisAngle, multiply } from '../../math';
 import type { Quat, Vec3 } from '../../math';
 import type { Stage } from '../../render/stage';
-import { DEG, followAngles, lostAxisOf, orientationOf, type GimbalState } from './state';
+import { DEG, followAngles, lostAxisOf, orderOf, orientationOf, type GimbalState } from './state';
 
 /** One turn there and back every 4 s, 30° each way. */
 const DEMO_PERIOD = 4;
@@ -74,7 +74,7 @@ export function createLostAxisDemo(
         } else {
           phi = DEMO_AMPLITUDE * Math.sin((2 * Math.PI * t) / DEMO_PERIOD);
         }
-        const wanted = followAngles(multiply(fromAxisAngle(n, phi), q0), prev);
+        const wanted = followAngles(multiply(fromAxisAngle(n, phi), q0), prev, orderOf(from));
         // Unwrap so the swing counts the rings' real travel, not a jump at ±180°.
         const unwrap = (a: number, b: number) => b + ((((a - b + 180) % 360) + 360) % 360) - 180;
         // Each ring turns towards its angle at most RING_SPEED: a jump shows as a fast swing, and
@@ -98,7 +98,7 @@ export function createLostAxisDemo(
         swing = { alpha: hi.alpha - lo.alpha, gamma: hi.gamma - lo.gamma };
         prev = [alpha, beta, gamma];
         const wrap = (a: number) => ((((a + 180) % 360) + 360) % 360) - 180;
-        step({ alpha: wrap(next[0]), beta: next[1], gamma: wrap(next[2]) }, n);
+        step({ ...from, alpha: wrap(next[0]), beta: next[1], gamma: wrap(next[2]) }, n);
         return true;
       });
     },

@@ -19,14 +19,18 @@ import {
   correctTaitBryanR,
   printedLockedR,
   printedTaitBryanR,
+  rxMatrix,
+  ryMatrix,
+  rzMatrix,
 } from '../../equations/forms';
-import { fromEuler, gimbalLock, toEuler, toMatrix } from '../../math';
-import type { Quat } from '../../math';
+import { fromEuler, gimbalLock, multiplyMatrices, toEuler, toMatrix } from '../../math';
+import type { Mat3, Quat } from '../../math';
 import {
   DEG,
   LOCKED_BELOW,
-  SEQ,
   anglesOf,
+  conventionOf,
+  orderOf,
   orientationOf,
   wrapDegrees,
   type GimbalState,
@@ -36,9 +40,25 @@ const T = String.raw;
 
 const deg = (rad: number): string => `${Number((rad / DEG).toFixed(2))}°`.replace(/^-/, '\u2212');
 
+/**
+ * The paper's (α, β, γ), radians: the rings' own angles in its XYZ order; in the aircraft's ZYX,
+ * the XYZ angles of the same orientation, which §4.1's panels then read.
+ */
+function paperAngles(s: GimbalState): [number, number, number] {
+  return orderOf(s) === 'XYZ' ? anglesOf(s) : toEuler(orientationOf(s), 'XYZ');
+}
+
+/** In ZYX, the note that says the panel reads the rings in the paper's order. */
+function readAs(s: GimbalState): string[] {
+  if (orderOf(s) === 'XYZ') return [];
+  const [a, b, g] = paperAngles(s);
+  return [
+    `The rings are in the aircraft’s ZYX order; this panel is the paper’s XYZ reading of the same orientation: (α, β, γ) = (${deg(a)}, ${deg(b)}, ${deg(g)}).`,
+  ];
+}
 /** §4.1 R(α, β, γ) = R_x(α) R_y(β) R_z(γ), corrected R21 (E10). */
 export function rPanel(s: GimbalState): EquationView {
-  const [alpha, beta, gamma] = anglesOf(s);
+  const [alpha, beta, gamma] = paperAngles(s);
   const view = taitBryanR(alpha, beta, gamma);
   // Stacked rather than on one line, so the panel fits a phone without scrolling.
   const given = T`(\alpha, \beta, \gamma) = (${angleTex(alpha)}, ${angleTex(beta)}, ${angleTex(gamma)})`;
@@ -56,13 +76,14 @@ export function rPanel(s: GimbalState): EquationView {
     },
     notes: [
       'Active and intrinsic: the outer ring turns by α about x, the middle ring by β about the turned y′, the inner ring by γ about the twice-turned z″ (scipy “XYZ”).',
+      ...readAs(s),
     ],
   };
 }
 
 /** §4.1 R at β = π/2 with the scene's α and γ (E11), and whether the scene is there now. */
 export function lockPanel(s: GimbalState): EquationView {
-  const [alpha, beta, gamma] = anglesOf(s);
+  const [alpha, beta, gamma] = paperAngles(s);
   const view = lockedR(alpha, gamma);
   const here = Math.abs(Math.abs(beta) - Math.PI / 2) < 1e-9;
   const note =
@@ -70,7 +91,9 @@ export function lockPanel(s: GimbalState): EquationView {
       ? 'β is 90° now: this is the airplane’s matrix. Move α or γ and only α + γ changes.'
       : here
         ? 'β is −90° now, the other lock: there R depends only on α − γ.'
-        : `β is ${deg(beta)} now; this panel keeps β = 90° and uses the α and γ of the sliders. Press “Lock: β = 90°” to see it in the scene.`;
+        : orderOf(s) === 'XYZ'
+          ? `β is ${deg(beta)} now; this panel keeps β = 90° and uses the α and γ of the sliders. Press “Lock: β = 90°” to see it in the scene.`
+          : `β is ${deg(beta)} now; this panel keeps β = 90° and uses the α and γ of the paper’s reading of the airplane. The aircraft gimbal locks at θ = ±90°: press “Lock: θ = 90°”.`;
   // Stacked rather than on one line, so the panel fits the reading column without scrolling.
   const given = T`\beta = \tfrac{\pi}{2},\ (\alpha, \gamma) = (${angleTex(alpha)}, ${angleTex(gamma)})`;
   const stacked = (m: readonly number[], sum: boolean) =>
@@ -82,7 +105,7 @@ export function lockPanel(s: GimbalState): EquationView {
       ? T`\begin{aligned} ${head} \\ &= ${simplified} \end{aligned}`
       : view.symbolic,
     substituted: stacked(correctLockedR(alpha, gamma), true),
-    notes: [note],
+    notes: [note, ...readAs(s)],
     erratum: view.erratum && {
       ...view.erratum,
       printed: {
@@ -110,35 +133,49 @@ function splitSymbolic(tex: string): [string, string | null] {
 export function quaternionPanel(
   s: GimbalState,
   q: Quat = orientationOf(s),
-  recovered: readonly [number, number, number] = toEuler(q, SEQ),
+  recovered: readonly [number, number, number] = toEuler(q, orderOf(s)),
 ): EquationView {
-  const [alpha, beta, gamma] = anglesOf(s);
-  const back = fromEuler(recovered, SEQ);
+  const order = orderOf(s);
+  const { axes, names, tex } = conventionOf(s);
+  const [n1, n2, n3] = names;
+  const angles = anglesOf(s);
+  const back = fromEuler(recovered, order);
   const residual = Math.max(rotationDistance(back, q), matDistance(toMatrix(back), toMatrix(q)));
-  const distance = gimbalLock(q, SEQ);
+  const distance = gimbalLock(q, order);
   const [ra, rb, rg] = recovered;
   const notes: string[] = [];
   if (distance / DEG < LOCKED_BELOW) {
     const same = [ra!, rb!, rg!].every(
-      (r, i) => Math.abs(wrapDegrees((r - [alpha, beta, gamma][i]!) / DEG)) < 1e-6,
+      (r, i) => Math.abs(wrapDegrees((r - angles[i]!) / DEG)) < 1e-6,
     );
+    // Which combination survives: found by turning the outer ring one way and the inner the
+    // other and seeing whether q stays (their sum is then fixed), as followAngles does.
+    const sum =
+      rotationDistance(
+        fromEuler([angles[0] + 0.1, angles[1], angles[2] - 0.1], order),
+        fromEuler(angles, order),
+      ) < 1e-6;
+    const combined = sum ? angles[0] + angles[2] : angles[0] - angles[2];
     notes.push(
-      `Locked (within ${LOCKED_BELOW}° of β = ±90°): q is an ordinary unit quaternion, but the angles that come back are (${deg(ra!)}, ${deg(rb!)}, ${deg(rg!)})${same ? ', and the least change of q would swing α and γ far from them' : ', not the ones you set'}. Only α ${beta > 0 ? '+' : '−'} γ = ${deg(beta > 0 ? alpha + gamma : alpha - gamma)} is well defined; the split is arbitrary.`,
+      `Locked (within ${LOCKED_BELOW}° of ${n2} = ±90°): q is an ordinary unit quaternion, but the angles that come back are (${deg(ra!)}, ${deg(rb!)}, ${deg(rg!)})${same ? `, and the least change of q would swing ${n1} and ${n3} far from them` : ', not the ones you set'}. Only ${n1} ${sum ? '+' : '−'} ${n3} = ${deg(combined)} is well defined; the split is arbitrary.`,
     );
   } else {
     notes.push(
-      `${deg(distance)} from lock (locked below ${LOCKED_BELOW}°): the angles come back (up to the equivalent set α + 180°, 180° − β, γ + 180°).`,
+      `${deg(distance)} from lock (locked below ${LOCKED_BELOW}°): the angles come back (up to the equivalent set ${n1} + 180°, 180° − ${n2}, ${n3} + 180°).`,
     );
   }
   notes.push(
     'The paper says gimbal lock is inherent to rotation matrices. It belongs to three-angle parametrisations and to physical gimbals: neither R nor q has a singularity; converting them to Euler angles brings it back.',
   );
+  const [t1, t2, t3] = tex;
+  const product = T`\mathbf{q}_${axes[0]}(${t1})\,\mathbf{q}_${axes[1]}(${t2})\,\mathbf{q}_${axes[2]}(${t3})`;
+  const triple = T`(${t1}, ${t2}, ${t3})`;
   return {
     id: 's41-quat',
     label: '§4.1 q',
     title: 'The orientation as a quaternion: no singularity',
-    symbolic: T`\begin{aligned} \mathbf{q} &= \mathbf{q}_x(\alpha)\,\mathbf{q}_y(\beta)\,\mathbf{q}_z(\gamma) \\ \to (\alpha, \beta, \gamma) &\to \mathbf{q}' = \mathbf{q}_x(\alpha)\,\mathbf{q}_y(\beta)\,\mathbf{q}_z(\gamma) = \pm\mathbf{q} \end{aligned}`,
-    substituted: T`\begin{aligned} \mathbf{q} &= ${quatTex(q)} \\ \to (\alpha, \beta, \gamma) &= (${angleTex(ra!)}, ${angleTex(rb!)}, ${angleTex(rg!)}) \\ \to \mathbf{q}' &= ${quatTex(back)} \end{aligned}`,
+    symbolic: T`\begin{aligned} \mathbf{q} &= ${product} \\ \to ${triple} &\to \mathbf{q}' = ${product} = \pm\mathbf{q} \end{aligned}`,
+    substituted: T`\begin{aligned} \mathbf{q} &= ${quatTex(q)} \\ \to ${triple} &= (${angleTex(ra!)}, ${angleTex(rb!)}, ${angleTex(rg!)}) \\ \to \mathbf{q}' &= ${quatTex(back)} \end{aligned}`,
     check: checkResidual(residual),
     notes,
   };
@@ -149,19 +186,30 @@ export function textPanels(s: GimbalState): EquationView[] {
   return [rPanel(s), lockPanel(s), quaternionPanel(s)];
 }
 
+const ONE_AXIS: Readonly<Record<'x' | 'y' | 'z', (t: number) => Mat3>> = {
+  x: rxMatrix,
+  y: ryMatrix,
+  z: rzMatrix,
+};
+
 /**
- * The key panel beside the scene (and alone in embed mode): the airplane's matrix from the three
- * ring matrices, compared with the math module. It carries no erratum; §4.1 R in the text does.
+ * The key panel beside the scene (and alone in embed mode): the airplane's matrix as the product
+ * of the three ring matrices in the order in use, checked against the math module's matrix of the
+ * orientation. It carries no erratum; §4.1 R in the text does.
  */
 export function keyPanel(s: GimbalState): EquationView {
-  const view = taitBryanR(...anglesOf(s));
+  const { axes, tex, order } = conventionOf(s);
+  const angles = anglesOf(s);
+  const rings = axes.map((axis, i) => ONE_AXIS[axis](angles[i]!));
+  const product = multiplyMatrices(multiplyMatrices(rings[0]!, rings[1]!), rings[2]!);
+  const reference = toMatrix(orientationOf(s));
   return {
     id: 'key-r',
-    label: 'R(α, β, γ)',
-    title: 'The airplane’s rotation',
-    symbolic: T`R = R_x(\alpha)\,R_y(\beta)\,R_z(\gamma)`,
-    substituted: T`R = ${matTex(toMatrix(orientationOf(s)))}`,
-    check: view.check,
+    label: order === 'XYZ' ? 'R(α, β, γ)' : 'R(ψ, θ, φ)',
+    title: order === 'XYZ' ? 'The airplane’s rotation' : 'The airplane’s rotation, aircraft order',
+    symbolic: T`R = R_${axes[0]}(${tex[0]})\,R_${axes[1]}(${tex[1]})\,R_${axes[2]}(${tex[2]})`,
+    substituted: T`R = ${matTex(product)}`,
+    check: checkResidual(matDistance(product, reference)),
   };
 }
 

@@ -8,7 +8,7 @@
 import { fromAxisAngle, multiply, normalize, type Quat, type Vec3 } from '../../math';
 import { createButton, controlRow } from '../../ui/controls';
 import { setText } from '../../ui/text';
-import { DEG, type GimbalState } from './state';
+import { DEG, orderOf, type GimbalState } from './state';
 
 /** One press of a flight button: 5° about a body axis. */
 export const FLIGHT_STEP_DEG = 5;
@@ -33,7 +33,7 @@ export function fly(q: Quat, maneuver: Maneuver, degrees = FLIGHT_STEP_DEG): Qua
   return normalize(multiply(q, fromAxisAngle(m.axis, m.sign * degrees * DEG)));
 }
 
-/** The presets' ring angles (degrees): pitch is β, and a climb raises the nose (β < 0). */
+/** The presets' ring angles (degrees): pitch is the middle ring, and a climb raises the nose (< 0). */
 export const PRESETS = [
   { id: 'level', label: 'Level flight', to: { alpha: 0, beta: 0, gamma: 0 } },
   { id: 'climb', label: '45° climb', to: { alpha: 0, beta: -45, gamma: 0 } },
@@ -44,19 +44,23 @@ export type Preset = (typeof PRESETS)[number];
 
 /**
  * The ring angles `t` (0 to 1) of the way through a preset from `from`: each angle straight to its
- * target, the short way round; the barrel roll also turns the outer ring through a whole 360°.
+ * target, the short way round; the barrel roll also turns the roll ring through a whole 360° (the
+ * outer ring in the paper's XYZ, the inner one in the aircraft's ZYX). The pitch ring is the middle
+ * one in both.
  */
 export function presetAt(from: GimbalState, preset: Preset, t: number): GimbalState {
   const short = (a: number, b: number) => a + ((((b - a + 180) % 360) + 360) % 360) - 180;
   const ease = t < 0.5 ? 2 * t * t : 1 - 2 * (1 - t) * (1 - t);
   const mix = (a: number, b: number) => a + (short(a, b) - a) * ease;
   const roll = 'roll' in preset ? 360 * ease : 0;
+  const outerRolls = orderOf(from) === 'XYZ';
   const wrap = (a: number) => ((((a + 180) % 360) + 360) % 360) - 180;
   // The short way round can pass ±180°: every angle comes back into the sliders' (−180°, 180°].
   return {
-    alpha: wrap(mix(from.alpha, preset.to.alpha) + roll),
+    ...from,
+    alpha: wrap(mix(from.alpha, preset.to.alpha) + (outerRolls ? roll : 0)),
     beta: wrap(mix(from.beta, preset.to.beta)),
-    gamma: wrap(mix(from.gamma, preset.to.gamma)),
+    gamma: wrap(mix(from.gamma, preset.to.gamma) + (outerRolls ? 0 : roll)),
   };
 }
 

@@ -17,27 +17,35 @@ import { createGimbalScene } from './scene';
 import { FLIGHT_STEP_DEG, PRESETS, createFlightControls, fly, presetAt } from './flight';
 import {
   DEG,
+  conventionOf,
   followAngles,
   freedomOf,
+  fromParams,
+  inOrder,
   lockDistance,
   lostAxisOf,
+  orderOf,
   orientationOf,
   schema,
+  toParams,
   wrapDegrees,
   type GimbalState,
 } from './state';
 import './style.css';
 
-const METER_TEXT = {
-  locked:
-    'Locked: α (the red outer ring) and γ (the blue inner ring) now turn the airplane about the same axis, and no ring turns it about the purple lost axis.',
-  near: 'Close to lock: the inner and outer axles are almost lined up, so α and γ nearly do the same thing.',
-  free: 'Free: the three rings turn the airplane about three different axes.',
-} as const;
+/** The sentence under the meter, naming the convention's outer and inner angles. */
+function meterText(s: GimbalState, lock: 'free' | 'near' | 'locked'): string {
+  const [outer, , inner] = conventionOf(s).names;
+  return lock === 'locked'
+    ? `Locked: ${outer} (the red outer ring) and ${inner} (the blue inner ring) now turn the airplane about the same axis, and no ring turns it about the purple lost axis.`
+    : lock === 'near'
+      ? `Close to lock: the inner and outer axles are almost lined up, so ${outer} and ${inner} nearly do the same thing.`
+      : 'Free: the three rings turn the airplane about three different axes.';
+}
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
   const { stage, slots, url, reducedMotion } = context;
-  let state: GimbalState = url.read(schema);
+  let state: GimbalState = fromParams(url.read(schema));
 
   stage.setView([4.7, 3.3, 2.7]);
   const scene = createGimbalScene(stage);
@@ -68,6 +76,8 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     // Any control stops what is playing, a preset as well as the demo.
     stopDemo: () => stopAll(),
     state: () => state,
+    // The airplane stays where it is: the new rings take the angles that give its orientation.
+    order: (order) => update(inOrder(state, order)),
   });
   slots.controls.append(...controls.elements);
 
@@ -78,7 +88,11 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     stopAll();
     const before = [state.alpha, state.beta, state.gamma];
     flyQ = fly(flyQ, m);
-    const [alpha, beta, gamma] = followAngles(flyQ, [state.alpha, state.beta, state.gamma]);
+    const [alpha, beta, gamma] = followAngles(
+      flyQ,
+      [state.alpha, state.beta, state.gamma],
+      orderOf(state),
+    );
     const jump = Math.max(
       ...[alpha, beta, gamma].map((a, i) => Math.abs(wrapDegrees(a - before[i]!))),
     );
@@ -131,6 +145,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     const next = { ...state, ...patch };
     // Slider-sized values in the URL and on screen (the demo produces long decimals).
     state = {
+      order: orderOf(next),
       alpha: round(next.alpha),
       beta: round(next.beta),
       gamma: round(next.gamma),
@@ -142,7 +157,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       flyQ = orientationOf(state);
       readback = null;
     }
-    url.write(schema, { ...state, fly: Boolean(state.fly) });
+    url.write(schema, toParams(state));
     controls.sync(state);
     render(demoAxis);
   }
@@ -151,6 +166,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     const distance = lockDistance(state);
     const lock = lockStateOf(distance);
     scene.update({
+      order: orderOf(state),
       alpha: state.alpha * DEG,
       beta: state.beta * DEG,
       gamma: state.gamma * DEG,
@@ -160,23 +176,24 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     text.update(state);
     key.update(state);
     const { swing } = demo;
+    const [n1, n2, n3] = conventionOf(state).names;
     controls.meter(
       distance,
       demo.running
         ? demo.lag > 1
-          ? `The rings are swinging as fast as their motors can (${RING_SPEED}° a second) and are still ${degreesText(demo.lag, 0)} behind: near the lock, following a slow turn asks α and γ to change almost at once.`
-          : `The rings have swung α through ${degreesText(swing.alpha, 0)} and γ through ${degreesText(swing.gamma, 0)} to follow a 60° turn.`
-        : METER_TEXT[lock],
+          ? `The rings are swinging as fast as their motors can (${RING_SPEED}° a second) and are still ${degreesText(demo.lag, 0)} behind: near the lock, following a slow turn asks ${n1} and ${n3} to change almost at once.`
+          : `The rings have swung ${n1} through ${degreesText(swing.alpha, 0)} and ${n3} through ${degreesText(swing.gamma, 0)} to follow a 60° turn.`
+        : meterText(state, lock),
       freedomOf(state),
     );
     stage.describe(
-      `A 3-axis gimbal: the red outer ring at α = ${degreesText(state.alpha)}, the green middle ring at β = ${degreesText(state.beta)}, the blue inner ring at γ = ${degreesText(state.gamma)}, holding an airplane. ${lock === 'locked' ? 'The gimbal is locked: the inner and outer axles are aligned.' : `${degreesText(distance)} from gimbal lock.`}`,
+      `A 3-axis gimbal, ${conventionOf(state).title}: the red outer ring at ${n1} = ${degreesText(state.alpha)}, the green middle ring at ${n2} = ${degreesText(state.beta)}, the blue inner ring at ${n3} = ${degreesText(state.gamma)}, holding an airplane. ${lock === 'locked' ? 'The gimbal is locked: the inner and outer axles are aligned.' : `${degreesText(distance)} from gimbal lock.`}`,
     );
     flight.show(Boolean(state.fly));
     flyToggle.set(Boolean(state.fly));
     flight.readback(
       readback ??
-        `Read back from q: α = ${degreesText(state.alpha)}, β = ${degreesText(state.beta)}, γ = ${degreesText(state.gamma)}. Each button turns the airplane ${FLIGHT_STEP_DEG}° about its own axis.`,
+        `Read back from q: ${n1} = ${degreesText(state.alpha)}, ${n2} = ${degreesText(state.beta)}, ${n3} = ${degreesText(state.gamma)}. Each button turns the airplane ${FLIGHT_STEP_DEG}° about its own axis.`,
     );
     stage.element.dataset.modelMatrix = scene
       .modelMatrix()

@@ -27,7 +27,11 @@ import {
   orientationOf,
   schema,
   wrapDegrees,
+  fromParams,
+  inOrder,
+  toParams,
 } from '../../../src/lessons/gimbal/state';
+import rotations from '../../fixtures/rotations.json';
 import { readParams, writeParams } from '../../../src/ui/url-state';
 
 const DEG = Math.PI / 180;
@@ -36,10 +40,11 @@ const stateArb = fc.record({ alpha: angle, beta: angle, gamma: angle });
 
 describe('the gimbal state', () => {
   it('round-trips α, β, γ and quaternion mode through the URL and ignores an out-of-range angle', () => {
-    const s = { alpha: -12.5, beta: 90, gamma: 179.25, fly: true };
+    const s = { order: 'XYZ', alpha: -12.5, beta: 90, gamma: 179.25, fly: true } as const;
     const params = new URLSearchParams();
-    writeParams(schema, s, params);
-    expect(readParams(schema, params).values).toEqual(s);
+    writeParams(schema, toParams(s), params);
+    expect(params.has('yaw') || params.has('pitch') || params.has('roll')).toBe(false);
+    expect(fromParams(readParams(schema, params).values)).toEqual(s);
     const bad = readParams(schema, new URLSearchParams('beta=270&alpha=5'));
     expect(bad.invalid.map((p) => p.key)).toEqual(['beta']);
     expect(bad.values.alpha).toBe(5);
@@ -117,6 +122,116 @@ describe('the gimbal state', () => {
   });
 });
 
+describe('the aircraft order, ZYX', () => {
+  const zyx = (alpha: number, beta: number, gamma: number) =>
+    ({ order: 'ZYX', alpha, beta, gamma }) as const;
+
+  it('is the intrinsic Z-Y′-X″ rotation R_z(ψ) R_y(θ) R_x(φ): outer yaw, middle pitch, inner roll', () => {
+    fc.assert(
+      fc.property(stateArb, (s) => {
+        const yaw = fromAxisAngle({ x: 0, y: 0, z: 1 }, s.alpha * DEG);
+        const pitch = fromAxisAngle({ x: 0, y: 1, z: 0 }, s.beta * DEG);
+        const roll = fromAxisAngle({ x: 1, y: 0, z: 0 }, s.gamma * DEG);
+        const v = { x: 0.3, y: -0.8, z: 0.5 };
+        const nested = rotateVector(yaw, rotateVector(pitch, rotateVector(roll, v)));
+        expect(rotateVector(orientationOf(zyx(s.alpha, s.beta, s.gamma)), v)).toBeVec3(
+          nested,
+          1e-12,
+        );
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('agrees with scipy’s intrinsic "ZYX" for every fixture of that sequence', () => {
+    const cases = rotations.fromEuler.filter((c) => c.seq === 'ZYX');
+    expect(cases.length).toBeGreaterThan(0);
+    for (const c of cases) {
+      const [a, b, g] = c.angles.map((r) => r / DEG) as [number, number, number];
+      const [w, x, y, z] = c.q as [number, number, number, number];
+      expect(orientationOf(zyx(a, b, g))).toBeRotation({ w, x, y, z }, 1e-9);
+    }
+  });
+
+  it('reads and writes yaw, pitch and roll in the link, and leaves α, β, γ out', () => {
+    const s = { order: 'ZYX', alpha: 12, beta: -45.5, gamma: 170, fly: false } as const;
+    const params = new URLSearchParams();
+    writeParams(schema, toParams(s), params);
+    expect(params.get('order')).toBe('ZYX');
+    expect([params.get('yaw'), params.get('pitch'), params.get('roll')]).toEqual([
+      '12',
+      '-45.5',
+      '170',
+    ]);
+    expect(params.has('alpha') || params.has('beta') || params.has('gamma')).toBe(false);
+    expect(fromParams(readParams(schema, params).values)).toEqual(s);
+  });
+
+  it('keeps the airplane where it is when the convention changes, both ways', () => {
+    fc.assert(
+      fc.property(stateArb, (s) => {
+        const paper = { order: 'XYZ', ...s } as const;
+        const aircraft = inOrder(paper, 'ZYX');
+        expect(aircraft.order).toBe('ZYX');
+        // The angles are rounded to the sliders' hundredths of a degree.
+        expect(orientationOf(aircraft)).toBeRotation(orientationOf(paper), 2e-4);
+        expect(orientationOf(inOrder(aircraft, 'XYZ'))).toBeRotation(orientationOf(paper), 4e-4);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('locks at pitch ±90°, where the lost axis is perpendicular to every axle', () => {
+    for (const beta of [90, -90]) {
+      const s = zyx(35, beta, -20);
+      expect(lockDistance(s)).toBeCloseTo(0, 6);
+      expect(freedomOf(s).rank).toBe(2);
+      const n = lostAxisOf(s);
+      const outer = { x: 0, y: 0, z: 1 };
+      const middle = rotateVector(fromAxisAngle(outer, 35 * DEG), { x: 0, y: 1, z: 0 });
+      const inner = rotateVector(fromEuler([35 * DEG, beta * DEG, 0], 'ZYX'), { x: 1, y: 0, z: 0 });
+      for (const axle of [outer, middle, inner])
+        expect(Math.abs(dot3(n, axle))).toBeLessThan(1e-12);
+      expect(length(cross(inner, outer))).toBeLessThan(1e-12);
+    }
+    expect(freedomOf(zyx(35, 30, -20)).rank).toBe(3);
+  });
+
+  it('follows an orientation through the lock in ZYX too, keeping the outer ring where it was', () => {
+    for (const beta of [90, -90]) {
+      const q = orientationOf(zyx(20, beta, 30));
+      const next = followAngles(q, [50, beta, 0], 'ZYX');
+      expect(next[0]).toBe(50);
+      expect(orientationOf(zyx(...next))).toBeRotation(q, 1e-9);
+    }
+    fc.assert(
+      fc.property(stateArb, stateArb, (target, previous) => {
+        const q = orientationOf(zyx(target.alpha, target.beta, target.gamma));
+        const next = followAngles(q, [previous.alpha, previous.beta, previous.gamma], 'ZYX');
+        expect(orientationOf(zyx(...next))).toBeRotation(q, 1e-9);
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('checks its key panel R = R_z(ψ) R_y(θ) R_x(φ) against the math module, and names ψ, θ, φ', () => {
+    const view = keyPanel(zyx(40, 30, 20));
+    expect(view.check?.status).toBe('holds');
+    expect(view.symbolic).toContain('R_z(\\psi)');
+    const locked = quaternionPanel(zyx(40, 90, 20));
+    expect(locked.check?.status).toBe('holds');
+    expect(locked.notes?.[0]).toMatch(/ψ [+−] φ/);
+  });
+
+  it('rolls the inner ring, not the outer one, in the barrel roll', () => {
+    const barrel = PRESETS.find((p) => p.id === 'barrel')!;
+    const mid = presetAt(zyx(0, 0, 0), barrel, 0.5);
+    expect(Math.abs(mid.gamma)).toBeCloseTo(180, 6);
+    expect(mid.alpha).toBeCloseTo(0, 9);
+    expect(mid.order).toBe('ZYX');
+  });
+});
+
 describe('the gimbal panels', () => {
   it('every corrected form holds for any ring angles', () => {
     fc.assert(
@@ -186,7 +301,9 @@ describe('the gimbal panels’ TeX', () => {
       { alpha: 20, beta: 90, gamma: 30 },
       { alpha: -170, beta: -90, gamma: 5 },
       { alpha: 20, beta: 30, gamma: 40 },
-    ]) {
+      { order: 'ZYX', alpha: 40, beta: 90, gamma: 20 },
+      { order: 'ZYX', alpha: 40, beta: -30, gamma: 20 },
+    ] as const) {
       for (const view of [...textPanels(s), keyPanel(s)]) {
         for (const tex of [
           view.symbolic,
