@@ -9,7 +9,7 @@ import { createUrlState, describeInvalid, parseHash, type InvalidParam } from '.
 import { showNotice, type Notice } from '../ui/notice';
 import { TEXT_READY_ATTRIBUTE } from '../equations/lesson-text';
 import { el, setMeta, SITE } from './dom';
-import { embedSnippet, fullLessonHref } from './router';
+import { embedHref, embedSnippet, fullLessonHref, HEIGHT_MESSAGE } from './router';
 
 export interface LessonPageOptions {
   readonly embed: boolean;
@@ -94,6 +94,12 @@ export function mountLessonPage(
   const keyPanels = el('div', { className: 'lesson-keypanels' });
   const tools = el('div', { className: 'lesson-tools' });
 
+  // Embedded: the full lesson opens at the view as it is now, not as it was loaded.
+  const openFull = el('a', {
+    className: 'embed-open',
+    attrs: { href: fullLessonHref(location.href), target: '_blank', rel: 'noopener' },
+    text: 'Open full lesson ↗',
+  });
   if (embed) {
     const bar = el(
       'header',
@@ -104,11 +110,7 @@ export function mountLessonPage(
         entry.title,
         el('span', { className: 'muted', text: ` ${entry.section}` }),
       ),
-      el('a', {
-        className: 'embed-open',
-        attrs: { href: fullLessonHref(location.href), target: '_blank', rel: 'noopener' },
-        text: 'Open full lesson ↗',
-      }),
+      openFull,
     );
     article.append(
       bar,
@@ -173,8 +175,21 @@ export function mountLessonPage(
     );
   }
   host.append(article);
+  // An embed whose author left the figure out (`figure=0`): the scene still runs, unseen.
+  if (embed && new URLSearchParams(location.search).get('figure') === '0')
+    article.classList.add('embed-no-figure');
+  const height = embed ? reportHeight(article, entry.id) : null;
 
-  const url = createUrlState(entry.id, (invalid) => reportInvalid(invalid));
+  const url = createUrlState(
+    entry.id,
+    (invalid) => reportInvalid(invalid),
+    () => openFull.setAttribute('href', fullLessonHref(location.href)),
+  );
+  // A change still waiting for the controls to rest is written first (href() flushes it), so the
+  // link opened is the view on screen.
+  const follow = (): void => openFull.setAttribute('href', fullLessonHref(url.href()));
+  for (const type of ['click', 'auxclick', 'contextmenu', 'focus', 'pointerenter'])
+    openFull.addEventListener(type, follow);
   const pendingInvalid: InvalidParam[] = [];
   let invalidNotice: Notice | null = null;
   function reportInvalid(invalid: InvalidParam[]): void {
@@ -225,6 +240,7 @@ export function mountLessonPage(
       if (unknown.length > 0) reportInvalid(unknown);
       stage.requestRender();
       article.dataset.ready = 'true';
+      height?.now();
     })
     .catch((error: unknown) => {
       if (disposed) return;
@@ -247,6 +263,7 @@ export function mountLessonPage(
     dispose() {
       if (disposed) return;
       disposed = true;
+      height?.stop();
       url.dispose();
       try {
         (mounted as MountedLesson | null)?.dispose();
@@ -297,7 +314,38 @@ function figureSizeToggle(figure: HTMLElement): HTMLButtonElement {
   return button;
 }
 
-/** "Copy link" and "Embed" (an iframe snippet for the current view, state included). */
+/**
+ * Embedded, the view tells its host page its height whenever it changes, for the optional resize
+ * script (public/embed-v1.js) and for the Embed panel's preview, which puts it in the snippet.
+ * The message holds nothing but the height and the lesson's id, so it may go to any origin.
+ */
+function reportHeight(article: HTMLElement, lesson: string): { now(): void; stop(): void } {
+  if (window.parent === window || typeof ResizeObserver !== 'function')
+    return { now: () => undefined, stop: () => undefined };
+  let last = 0;
+  const report = (force = false): void => {
+    const page = article.parentElement ?? document.body;
+    const padding = parseFloat(getComputedStyle(page).paddingBottom) || 0;
+    const height = Math.ceil(article.getBoundingClientRect().bottom + window.scrollY + padding);
+    if (height === last && !force) return;
+    last = height;
+    // `ready`: the lesson is up, so this is its height, not the loading message's.
+    const ready = article.dataset.ready === 'true';
+    window.parent.postMessage({ type: HEIGHT_MESSAGE, version: 1, lesson, height, ready }, '*');
+  };
+  const sizes = new ResizeObserver(() => report());
+  sizes.observe(article);
+  return { now: () => report(true), stop: () => sizes.disconnect() };
+}
+
+/** The widths the Embed panel offers, CSS px (null: the course page's column). */
+const EMBED_WIDTHS: readonly (number | null)[] = [320, 600, 800, null];
+
+/**
+ * "Copy link" and "Embed": a panel that builds the iframe snippet for the current view, state
+ * included, with a width, the figure on or off, and the resize script on or off, and shows a live
+ * preview at that width whose measured height goes into the snippet.
+ */
 function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
   const status = el('p', {
     className: 'tools-status',
@@ -320,38 +368,135 @@ function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
     void copy(href(), 'Copied a link to this view.', `Copy this link: ${href()}`);
   });
 
-  const panelId = `embed-panel-${entry.id}`;
+  const id = (name: string): string => `embed-${name}-${entry.id}`;
+  const panelId = id('panel');
   const embedButton = el('button', {
     className: 'control-button',
     text: 'Embed',
     attrs: { type: 'button', 'aria-expanded': 'false', 'aria-controls': panelId },
   });
-  const textareaId = `embed-code-${entry.id}`;
   const textarea = el('textarea', {
     className: 'embed-code',
-    attrs: { id: textareaId, readonly: '', rows: '4', spellcheck: 'false' },
+    attrs: { id: id('code'), readonly: '', rows: '5', spellcheck: 'false' },
+  });
+  const widthSelect = el('select', { attrs: { id: id('width') } });
+  for (const w of EMBED_WIDTHS)
+    widthSelect.append(
+      el('option', {
+        attrs: { value: String(w ?? 'full') },
+        text: w ? `${w} px` : 'Full width of the page',
+      }),
+    );
+  widthSelect.value = '600';
+  const checkbox = (name: string, label: string, checked: boolean): HTMLInputElement => {
+    const input = el('input', { attrs: { id: id(name), type: 'checkbox' } });
+    input.checked = checked;
+    input.dataset.label = label;
+    return input;
+  };
+  const figureBox = checkbox('figure', 'Show the 3D figure', true);
+  const scriptBox = checkbox(
+    'script',
+    'Add the resize script (the iframe then fits its content)',
+    true,
+  );
+  const option = (input: HTMLInputElement) =>
+    el('label', { className: 'embed-option' }, input, ` ${input.dataset.label}`);
+  const heightNote = el('p', { className: 'embed-height', attrs: { 'aria-live': 'polite' } });
+  const preview = el('iframe', {
+    className: 'embed-preview',
+    attrs: { title: `Preview: ${entry.title}, embedded`, loading: 'lazy' },
+  });
+  const previewBox = el('div', { className: 'embed-preview-box' }, preview);
+  const copyButton = el('button', {
+    className: 'control-button',
+    text: 'Copy the snippet',
+    attrs: { type: 'button' },
   });
   const panel = el(
     'div',
     { className: 'embed-panel', attrs: { id: panelId, hidden: '' } },
+    el(
+      'div',
+      { className: 'embed-options' },
+      el('label', { attrs: { for: id('width') }, text: 'Width' }),
+      widthSelect,
+      option(figureBox),
+      option(scriptBox),
+    ),
     el('label', {
-      attrs: { for: textareaId },
+      attrs: { for: id('code') },
       text: 'Paste this into your course page to embed this view:',
     }),
     textarea,
+    el('div', { className: 'tools-row' }, copyButton),
+    heightNote,
+    previewBox,
   );
-  embedButton.addEventListener('click', () => {
-    const open = embedButton.getAttribute('aria-expanded') !== 'true';
-    embedButton.setAttribute('aria-expanded', String(open));
-    panel.hidden = !open;
-    if (!open) return;
-    textarea.value = embedSnippet(href(), `${entry.title} (Quaternion Lab)`);
+
+  // The preview's own height, reported by the embedded view at the chosen width.
+  let measured: number | undefined;
+  const widthOf = (): number | null =>
+    widthSelect.value === 'full' ? null : Number(widthSelect.value);
+  const snippet = (): string =>
+    embedSnippet(href(), `${entry.title} (Quaternion Lab)`, {
+      width: widthOf(),
+      height: measured,
+      figure: figureBox.checked,
+      script: scriptBox.checked,
+    });
+  const refresh = (): void => {
+    textarea.value = snippet();
+    heightNote.textContent =
+      measured === undefined
+        ? 'Measuring the embed’s height in the preview below…'
+        : `Height ${measured} px: the embed’s own height at this width${widthOf() ? '' : ' (measured at the width of the preview)'}.`;
+  };
+  const load = (): void => {
+    measured = undefined;
+    const w = widthOf();
+    preview.style.width = w ? `${w}px` : '100%';
+    preview.src = embedHref(href(), { figure: figureBox.checked });
+    refresh();
+  };
+  const onMessage = (event: MessageEvent): void => {
+    // The lesson page went away with the panel open.
+    if (!panel.isConnected) return window.removeEventListener('message', onMessage);
+    const data = event.data as {
+      type?: unknown;
+      version?: unknown;
+      height?: unknown;
+      ready?: unknown;
+    } | null;
+    if (event.source !== preview.contentWindow || event.origin !== location.origin) return;
+    if (!data || data.type !== HEIGHT_MESSAGE || data.version !== 1 || data.ready !== true) return;
+    if (typeof data.height !== 'number' || !(data.height > 0)) return;
+    measured = Math.ceil(data.height);
+    preview.style.height = `${measured}px`;
+    refresh();
+  };
+  for (const input of [widthSelect, figureBox, scriptBox])
+    input.addEventListener('change', () => (input === scriptBox ? refresh() : load()));
+  copyButton.addEventListener('click', () => {
     textarea.select();
     void copy(
       textarea.value,
       'Copied the embed snippet.',
       'Select the snippet and copy it (Ctrl+C or ⌘C).',
     );
+  });
+  embedButton.addEventListener('click', () => {
+    const open = embedButton.getAttribute('aria-expanded') !== 'true';
+    embedButton.setAttribute('aria-expanded', String(open));
+    panel.hidden = !open;
+    if (!open) {
+      window.removeEventListener('message', onMessage);
+      // The preview is a whole lesson with its own 3D view: it goes when the panel closes.
+      preview.removeAttribute('src');
+      return;
+    }
+    window.addEventListener('message', onMessage);
+    load();
   });
   return [el('div', { className: 'tools-row' }, linkButton, embedButton), panel, status];
 }

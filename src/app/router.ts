@@ -35,15 +35,50 @@ export function isEmbed(search: string): boolean {
 export function fullLessonHref(href: string): string {
   const url = new URL(href);
   url.searchParams.delete('embed');
+  url.searchParams.delete('figure');
   return url.toString();
 }
 
-/** The `<iframe>` snippet for a view, state included. */
-export function embedSnippet(href: string, title: string): string {
+/** What the course author chose in the Embed panel. */
+export interface EmbedOptions {
+  /** The iframe's width in CSS px, or null for the host column's full width. */
+  readonly width?: number | null;
+  /** Its height in CSS px: the embed's own height at that width, as its preview measured it. */
+  readonly height?: number;
+  /** False: the embedded view leaves out the 3D figure (`figure=0`). */
+  readonly figure?: boolean;
+  /** Adds the host-page script that resizes the iframe to its content (public/embed-v1.js). */
+  readonly script?: boolean;
+}
+
+/** The embed version of a view's URL: `embed=1` (and `figure=0`) before the hash. */
+export function embedHref(href: string, options: Pick<EmbedOptions, 'figure'> = {}): string {
   const url = new URL(href);
   url.searchParams.set('embed', '1');
-  const src = url.toString().replace(/%2C/gi, ',');
+  if (options.figure === false) url.searchParams.set('figure', '0');
+  else url.searchParams.delete('figure');
+  return url.toString().replace(/%2C/gi, ',');
+}
+
+/** The host-page resize script's URL: beside the app's index.html, wherever that is served. */
+export function resizeScriptHref(href: string): string {
+  const url = new URL(href);
+  return new URL('embed-v1.js', `${url.origin}${url.pathname}`).toString();
+}
+
+/** The `<iframe>` snippet for a view, state included, and the optional resize script. */
+export function embedSnippet(href: string, title: string, options: EmbedOptions = {}): string {
+  const src = embedHref(href, options);
   const escape = (s: string): string =>
     s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
-  return `<iframe src="${escape(src)}" title="${escape(title)}" width="100%" height="640" style="border:0;max-width:100%" loading="lazy"></iframe>`;
+  const width = options.width ?? null;
+  const height = Math.round(options.height ?? 640);
+  const style = width ? `border:0;width:${width}px;max-width:100%` : 'border:0;max-width:100%';
+  const iframe = `<iframe src="${escape(src)}" title="${escape(title)}" width="${width ?? '100%'}" height="${height}" style="${style}" loading="lazy"></iframe>`;
+  return options.script
+    ? `${iframe}\n<script src="${escape(resizeScriptHref(href))}" async></script>`
+    : iframe;
 }
+
+/** The message an embedded view posts to its host page whenever its height changes. */
+export const HEIGHT_MESSAGE = 'quaternion-lab:height';

@@ -376,6 +376,8 @@ export const URL_REST_MS = 250;
 export function createUrlState(
   route: string,
   onInvalid: (params: InvalidParam[]) => void,
+  /** After each write to the address bar (an embed's "Open full lesson" link follows it). */
+  onWrite?: () => void,
 ): BrowserUrlState {
   const knownKeys = new Set<string>();
   const schemas = new WeakSet<Schema>();
@@ -416,6 +418,7 @@ export function createUrlState(
     const hash = buildHash(route, next);
     if (hash !== location.hash) {
       history.replaceState(history.state, '', `${location.pathname}${location.search}${hash}`);
+      onWrite?.();
     }
   }
   // A reload or a closed tab right after a drag keeps the last values.

@@ -2,7 +2,9 @@
  * A tiny static server for the browser tests and the app benchmark. It serves dist/ at `/` and at
  * the sub-path `/course/quaternions/` (dist/ must work from any sub-path), gzips text responses the
  * way a static host would, and serves `/course/host.html`, a course page that embeds a lesson in
- * an iframe: `/course/host.html?src=<iframe src>&width=<px>`.
+ * an iframe: `/course/host.html?src=<iframe src>&width=<px>[&height=<px>][&script=<resize script src>]`.
+ * An absolute `src` on `localhost` puts the lesson on another origin than the host page's
+ * 127.0.0.1, as on a real course site.
  *
  * Usage: node tests/e2e/server.mjs [port] [distDir]   (default 4173, ./dist)
  */
@@ -28,12 +30,15 @@ const TYPES = {
 const COMPRESSIBLE = new Set(['.html', '.js', '.mjs', '.css', '.svg', '.json', '.txt']);
 export const SUBPATH = '/course/quaternions/';
 
-const hostPage = (src, width) => `<!doctype html>
+const attr = (s) => s.replace(/&/g, '&amp;').replace(/"/g, '&quot;');
+const hostPage = (src, width, height, script) => `<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
 <title>Course page embedding a lesson</title><link rel="icon" href="data:,">
 <style>body{font-family:system-ui,sans-serif;margin:0;padding:16px}iframe{display:block}</style></head>
 <body><main><h1>Week 3: rotations</h1><p>The lesson below is embedded from Quaternion Lab.</p>
-<iframe id="lesson" src="${src.replace(/"/g, '&quot;')}" title="Quaternion Lab lesson" width="${width}" height="640" style="border:0;max-width:100%"></iframe>
+<iframe id="lesson" src="${attr(src)}" title="Quaternion Lab lesson" width="${width}" height="${height}" style="border:0;max-width:100%"></iframe>
+<p id="after">Text after the lesson.</p>
+${script ? `<script src="${attr(script)}" async></script>` : ''}
 </main></body></html>`;
 
 export function startServer({ port = 4173, dist = resolve('dist'), host = '127.0.0.1' } = {}) {
@@ -45,7 +50,9 @@ export function startServer({ port = 4173, dist = resolve('dist'), host = '127.0
       if (path === '/course/host.html') {
         const src = url.searchParams.get('src') ?? `${SUBPATH}?embed=1#/slerp`;
         const width = Number(url.searchParams.get('width') ?? '320') || 320;
-        return send(req, res, 200, '.html', Buffer.from(hostPage(src, width)));
+        const height = Number(url.searchParams.get('height') ?? '640') || 640;
+        const script = url.searchParams.get('script');
+        return send(req, res, 200, '.html', Buffer.from(hostPage(src, width, height, script)));
       }
       if (path === '/course/quaternions') {
         res.writeHead(301, { Location: SUBPATH });

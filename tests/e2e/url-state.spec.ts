@@ -99,6 +99,9 @@ test('the Embed button gives an iframe snippet for the current view, state inclu
     'aria-expanded',
     'true',
   );
+  // The snippet takes its height from the preview once the preview has measured it.
+  await expect(page.locator('.embed-height')).toContainText('Height');
+  await page.getByRole('button', { name: 'Copy the snippet' }).click();
   const snippet = await page.locator('.embed-code').inputValue();
   const origin = new URL(page.url()).origin;
   expect(snippet).toContain(`<iframe src="${origin}/course/quaternions/?embed=1${hash}"`);

@@ -5,13 +5,22 @@
  * listing replayed number for number. The reading column is lesson.md (its live parts are in
  * parts.ts). One state; every view is redrawn from it by `render()`.
  */
+import { mountEquationPanels } from '../../ui/equation-panel';
 import { mountLessonText } from '../../ui/lesson-text';
 import { createLiveViews } from '../../ui/rest';
 import { setAttr, setText } from '../../ui/text';
 import type { LessonContext, MountedLesson } from '../types';
 import { createChart } from './chart';
 import { createControls, readoutText, T_STEP } from './controls';
-import { arcText, fmtDeg, keyPaths, takesLongArc, type KeyPaths } from './equations';
+import {
+  arcText,
+  eq5Panel,
+  eq6Panel,
+  fmtDeg,
+  keyPaths,
+  takesLongArc,
+  type KeyPaths,
+} from './equations';
 import { createMatlabView } from './matlab-view';
 import { parts } from './parts';
 import { buildChart, buildPath, effectiveKeys } from './paths';
@@ -88,6 +97,17 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   arcStatus.className = 'slerp-arc-status';
   arcStatus.dataset.testid = 'slerp-arc-status';
   slots.keyPanels.append(chart.element, arcStatus);
+  // Embedded, with no reading column, the section's two equations come with the chart.
+  const key = context.embed
+    ? mountEquationPanels(
+        slots.keyPanels,
+        (s: SlerpState) => [...eq5Panel(s), ...eq6Panel(s)],
+        state,
+        {
+          url,
+        },
+      )
+    : null;
 
   // The reading column (lesson.md): its panels and live numbers, and the MATLAB listing in it.
   const text = mountLessonText(slots.text, parts, state, { url });
@@ -113,6 +133,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   /** The numbers in the text and panels: each causes layout, so playback refreshes them at 5 Hz. */
   const renderNumbers = (): void => {
     text.update(state);
+    key?.update(state);
     views.run(controls.readout, writeReadout);
     stage.describe(
       `Two ghost planes at q₀ and q₁ and a plane at t = ${state.t.toFixed(2)} following ${METHOD_LABELS[state.follow]}. Trails shown: ${state.show.map((x) => METHOD_LABELS[x]).join(', ') || 'none'}.`,
@@ -147,6 +168,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     } else if (keys.every((k) => k === 'n' || k === 'active')) {
       // The MATLAB loop's settings change its listing and the text, not the keys, t or the figure.
       text.update(state);
+      key?.update(state);
     } else {
       render();
     }
@@ -158,6 +180,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     dispose() {
       playback.pause();
       text.dispose();
+      key?.dispose();
       views.dispose();
       matlab.dispose();
       chart.dispose();
