@@ -44,11 +44,11 @@ interface Parts {
   readonly exponent: number | null;
 }
 
-function parts(x: number, digits: number): Parts | null {
+function parts(x: number, digits: number, zeroBelow = ZERO_BELOW): Parts | null {
   if (!Number.isFinite(x)) return null;
   const d = clampDigits(digits);
   const a = Math.abs(x);
-  if (a < ZERO_BELOW) return { negative: false, mantissa: '0', exponent: null };
+  if (a === 0 || a < zeroBelow) return { negative: false, mantissa: '0', exponent: null };
   const text = a.toPrecision(d);
   // Decide on the rounded value: 9.9996e-5 prints 0.000100, like 1e-4 (not 1.00 × 10⁻⁴), and
   // rounding can carry into scientific notation (9999.7 -> "1.00e+4").
@@ -64,8 +64,8 @@ function parts(x: number, digits: number): Parts | null {
  * Zero, `-0` and noise below {@link ZERO_BELOW} give `0`. Non-finite input gives `\text{—}`, so that
  * a panel never shows NaN (callers should report such states through their check instead).
  */
-export function num(x: number, digits = DEFAULT_DIGITS): string {
-  const p = parts(x, digits);
+export function num(x: number, digits = DEFAULT_DIGITS, zeroBelow = ZERO_BELOW): string {
+  const p = parts(x, digits, zeroBelow);
   if (!p) return '\\text{—}';
   return (p.negative ? '-' : '') + magnitudeTex(p);
 }
@@ -75,13 +75,17 @@ function magnitudeTex(p: Parts): string {
 }
 
 /** True when `x` prints with a minus sign (so `-0` and noise are not negative). */
-export function printsNegative(x: number, digits = DEFAULT_DIGITS): boolean {
-  return parts(x, digits)?.negative ?? false;
+export function printsNegative(
+  x: number,
+  digits = DEFAULT_DIGITS,
+  zeroBelow = ZERO_BELOW,
+): boolean {
+  return parts(x, digits, zeroBelow)?.negative ?? false;
 }
 
 /** The absolute value of `x` as TeX, for a caller that writes the sign itself. */
-export function magnitude(x: number, digits = DEFAULT_DIGITS): string {
-  const p = parts(x, digits);
+export function magnitude(x: number, digits = DEFAULT_DIGITS, zeroBelow = ZERO_BELOW): string {
+  const p = parts(x, digits, zeroBelow);
   return p ? magnitudeTex(p) : '\\text{—}';
 }
 
@@ -97,11 +101,28 @@ export function factor(x: number, digits = DEFAULT_DIGITS): string {
  * A signed term of a sum. `first` terms keep a leading `-` only; later terms read ` + 0.500i` or
  * ` - 0.500i` (never `+ -0.500`). `unit` is TeX appended to the coefficient, e.g. `\mathbf{i}`.
  */
-export function term(x: number, unit: string, first: boolean, digits = DEFAULT_DIGITS): string {
-  const neg = printsNegative(x, digits);
-  const body = magnitude(x, digits) + unit;
+export function term(
+  x: number,
+  unit: string,
+  first: boolean,
+  digits = DEFAULT_DIGITS,
+  zeroBelow = ZERO_BELOW,
+): string {
+  const neg = printsNegative(x, digits, zeroBelow);
+  const body = magnitude(x, digits, zeroBelow) + unit;
   if (first) return neg ? `-${body}` : body;
   return neg ? ` - ${body}` : ` + ${body}`;
+}
+
+/**
+ * The noise level for the parts of one object (a quaternion, a vector, a matrix): relative to its
+ * largest part, so that 2.00 × 10⁻¹⁴, the true q q* of q = 10⁻⁷(1 + i), is shown, while the 6e-17
+ * beside a 1 in a rotation matrix still prints 0.
+ */
+function zeroFor(values: readonly number[]): number {
+  let scale = 0;
+  for (const v of values) if (Number.isFinite(v)) scale = Math.max(scale, Math.abs(v));
+  return ZERO_BELOW * scale;
 }
 
 /** The three quaternion units as the paper typesets them (bold). */
@@ -109,20 +130,22 @@ export const UNITS = ['\\mathbf{i}', '\\mathbf{j}', '\\mathbf{k}'] as const;
 
 /** A quaternion in the paper's Cartesian form `a + b\mathbf{i} + c\mathbf{j} + d\mathbf{k}`. */
 export function quatTex(q: Quat, digits = DEFAULT_DIGITS): string {
+  const zero = zeroFor([q.w, q.x, q.y, q.z]);
   return (
-    term(q.w, '', true, digits) +
-    term(q.x, UNITS[0], false, digits) +
-    term(q.y, UNITS[1], false, digits) +
-    term(q.z, UNITS[2], false, digits)
+    term(q.w, '', true, digits, zero) +
+    term(q.x, UNITS[0], false, digits, zero) +
+    term(q.y, UNITS[1], false, digits, zero) +
+    term(q.z, UNITS[2], false, digits, zero)
   );
 }
 
 /** A pure quaternion `x\mathbf{i} + y\mathbf{j} + z\mathbf{k}` (the paper's point in 3D). */
 export function pureTex(v: Vec3, digits = DEFAULT_DIGITS): string {
+  const zero = zeroFor([v.x, v.y, v.z]);
   return (
-    term(v.x, UNITS[0], true, digits) +
-    term(v.y, UNITS[1], false, digits) +
-    term(v.z, UNITS[2], false, digits)
+    term(v.x, UNITS[0], true, digits, zero) +
+    term(v.y, UNITS[1], false, digits, zero) +
+    term(v.z, UNITS[2], false, digits, zero)
   );
 }
 
@@ -133,15 +156,17 @@ export function quatParen(q: Quat, digits = DEFAULT_DIGITS): string {
 
 /** A column vector as a `bmatrix`. */
 export function vecTex(v: Vec3, digits = DEFAULT_DIGITS): string {
-  return `\\begin{bmatrix} ${num(v.x, digits)} \\\\ ${num(v.y, digits)} \\\\ ${num(v.z, digits)} \\end{bmatrix}`;
+  const zero = zeroFor([v.x, v.y, v.z]);
+  return `\\begin{bmatrix} ${num(v.x, digits, zero)} \\\\ ${num(v.y, digits, zero)} \\\\ ${num(v.z, digits, zero)} \\end{bmatrix}`;
 }
 
 /** A 3×3 row-major matrix as a `bmatrix`. */
 export function matTex(m: Mat3 | readonly number[], digits = DEFAULT_DIGITS): string {
   const rows: string[] = [];
+  const zero = zeroFor(Array.from({ length: 9 }, (_, i) => m[i] ?? 0));
   for (let r = 0; r < 3; r++) {
     const cells: string[] = [];
-    for (let c = 0; c < 3; c++) cells.push(num(m[3 * r + c] ?? Number.NaN, digits));
+    for (let c = 0; c < 3; c++) cells.push(num(m[3 * r + c] ?? Number.NaN, digits, zero));
     rows.push(cells.join(' & '));
   }
   return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;

@@ -72,6 +72,14 @@ export function formatNumber(value: number, digits: number): string {
   return trimmed === '-0' ? '0' : trimmed;
 }
 
+/**
+ * A number as a link writes it: the shortest text that reads back as the same double (so a link
+ * reproduces the view exactly, 1e-7 included), and no longer. Never `-0`.
+ */
+export function linkNumber(value: number): string {
+  return Object.is(value, -0) ? '0' : String(value);
+}
+
 function range(min: number, max: number): string {
   return `from ${formatNumber(min, 6)} to ${formatNumber(max, 6)}`;
 }
@@ -80,13 +88,10 @@ export interface NumberParamOptions {
   readonly default: number;
   readonly min: number;
   readonly max: number;
-  /** Decimals kept in the URL (default 3). */
-  readonly digits?: number;
 }
 
-/** A real number in [min, max], written with `digits` decimals. */
+/** A real number in [min, max], written exactly (see {@link linkNumber}). */
 export function numberParam(options: NumberParamOptions): ParamSpec<number> {
-  const digits = options.digits ?? 3;
   return {
     default: options.default,
     expects: `a number ${range(options.min, options.max)}`,
@@ -95,7 +100,7 @@ export function numberParam(options: NumberParamOptions): ParamSpec<number> {
       if (value === undefined || value < options.min || value > options.max) return undefined;
       return value;
     },
-    format: (value) => formatNumber(value, digits),
+    format: (value) => linkNumber(value),
   };
 }
 
@@ -197,12 +202,11 @@ export function vec3Param(options: {
   default: Vec3;
   min?: number;
   max?: number;
-  digits?: number;
   nonZero?: boolean;
 }): ParamSpec<Vec3> {
   const min = options.min ?? -1000;
   const max = options.max ?? 1000;
-  const list = listParam(numberParam({ default: 0, min, max, digits: options.digits ?? 3 }), {
+  const list = listParam(numberParam({ default: 0, min, max }), {
     default: [options.default.x, options.default.y, options.default.z],
     length: 3,
   });
@@ -230,7 +234,6 @@ export const QUAT_PART_LIMIT = 1e6;
 /** A quaternion written `w,x,y,z` (scalar first, like the paper's a + bi + cj + dk). */
 export function quatParam(options: {
   default: { w: number; x: number; y: number; z: number };
-  digits?: number;
   nonZero?: boolean;
 }): ParamSpec<{ w: number; x: number; y: number; z: number }> {
   const d = options.default;
@@ -239,7 +242,6 @@ export function quatParam(options: {
       default: 0,
       min: -QUAT_PART_LIMIT,
       max: QUAT_PART_LIMIT,
-      digits: options.digits ?? 4,
     }),
     {
       default: [d.w, d.x, d.y, d.z],

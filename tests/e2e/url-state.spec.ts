@@ -129,3 +129,25 @@ test('a link that changes only the state of the open lesson remounts it with tha
   );
   await expect.poll(async () => (await sliderValues(page))[0]).toBe(moved[0]);
 });
+
+test('a link to a tiny quaternion reproduces it exactly, and q q* shows its true, tiny value', async ({
+  page,
+}) => {
+  await openLesson(page, 'algebra');
+  const field = page.getByRole('textbox', { name: /^q\b/ }).first();
+  await field.fill('1e-7 + 1e-7i');
+  await field.press('Enter');
+  const hash = await settledHash(page);
+  expect(decodeURIComponent(hash)).toContain('q=1e-7,1e-7,0,0');
+  // Opened again from the link: the same q, so an inverse, not "q = 0".
+  await page.goto(`./${hash}`);
+  await page.reload();
+  await expect(page.locator('article[data-lesson="algebra"]')).toHaveAttribute(
+    'data-ready',
+    'true',
+  );
+  const panel = page.locator('[data-eq="conjugate"]').first();
+  await panel.scrollIntoViewIfNeeded();
+  await expect(panel).not.toContainText('no inverse');
+  await expect(panel.locator('.katex-html').first()).toContainText('2.00×10−14');
+});

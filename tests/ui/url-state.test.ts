@@ -1,3 +1,4 @@
+import fc from 'fast-check';
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import {
   boolParam,
@@ -19,7 +20,7 @@ import {
 } from '../../src/ui/url-state';
 
 describe('numberParam', () => {
-  const t = numberParam({ default: 0.5, min: 0, max: 1, digits: 3 });
+  const t = numberParam({ default: 0.5, min: 0, max: 1 });
 
   it('reads numbers inside its range, including the ends', () => {
     expect(t.parse('0.35')).toBe(0.35);
@@ -53,11 +54,28 @@ describe('numberParam', () => {
     expect(angle.parse('-45')).toBe(-45);
   });
 
-  it('writes short text that reads back to the same rounded value', () => {
+  it('writes the shortest text that reads back as the very same number, and no longer', () => {
     expect(t.format(0.35)).toBe('0.35');
-    expect(t.format(1 / 3)).toBe('0.333');
-    expect(t.parse(t.format(1 / 3))).toBe(0.333);
     expect(t.format(1)).toBe('1');
+    expect(t.format(-0)).toBe('0');
+    // A link reproduces the view exactly: a third stays a third, a tiny value stays tiny.
+    expect(t.parse(t.format(1 / 3))).toBe(1 / 3);
+    expect(t.format(1e-7)).toBe('1e-7');
+    expect(t.parse(t.format(1e-7))).toBe(1e-7);
+    fc.assert(
+      // Normal doubles: a subnormal has fewer digits of precision, so shorter text can still read back.
+      fc.property(
+        fc.double({ min: 0, max: 1, noNaN: true }).filter((v) => v === 0 || v > 1e-300),
+        (v) => {
+          const text = t.format(v);
+          expect(t.parse(text)).toBe(v === 0 ? 0 : v);
+          // No shorter decimal reads back the same: one digit fewer of precision loses it.
+          const digits = text.replace(/e.*$/, '').replace(/[-.]/g, '').replace(/^0+/, '').length;
+          if (digits > 1) expect(Number(Number(text).toPrecision(digits - 1))).not.toBe(v);
+        },
+      ),
+      { numRuns: 300 },
+    );
   });
 
   it('says what a valid value looks like', () => {
@@ -217,7 +235,7 @@ describe('hash helpers', () => {
 });
 
 describe('createUrlState', () => {
-  const schema = { t: numberParam({ default: 0.5, min: 0, max: 1, digits: 2 }) };
+  const schema = { t: numberParam({ default: 0.5, min: 0, max: 1 }) };
   let writes: string[];
   let listeners: Map<string, () => void>;
   const location = { hash: '', pathname: '/course/', search: '', href: '' };
@@ -275,7 +293,7 @@ describe('createUrlState', () => {
   });
 
   it('writes the values as they were written, and the latest write where two schemas share a key', () => {
-    const other = { t: numberParam({ default: 0.5, min: 0, max: 1, digits: 2 }) };
+    const other = { t: numberParam({ default: 0.5, min: 0, max: 1 }) };
     const url = createUrlState('slerp', () => undefined);
     const values = { t: 0.1 };
     url.write(schema, values);

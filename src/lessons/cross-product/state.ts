@@ -29,10 +29,10 @@ export const DEFAULT_Q: Vec3 = vec3(1.4, 0.4, 0.2);
 export const DEFAULT_R: Vec3 = vec3(0.5, 1.2, 0.3);
 
 export const schema = {
-  q: vec3Param({ default: DEFAULT_Q, min: COMPONENT_MIN, max: COMPONENT_MAX, digits: 3 }),
-  r: vec3Param({ default: DEFAULT_R, min: COMPONENT_MIN, max: COMPONENT_MAX, digits: 3 }),
-  a1: numberParam({ default: 0, min: COMPONENT_MIN, max: COMPONENT_MAX, digits: 3 }),
-  a2: numberParam({ default: 0, min: COMPONENT_MIN, max: COMPONENT_MAX, digits: 3 }),
+  q: vec3Param({ default: DEFAULT_Q, min: COMPONENT_MIN, max: COMPONENT_MAX }),
+  r: vec3Param({ default: DEFAULT_R, min: COMPONENT_MIN, max: COMPONENT_MAX }),
+  a1: numberParam({ default: 0, min: COMPONENT_MIN, max: COMPONENT_MAX }),
+  a2: numberParam({ default: 0, min: COMPONENT_MIN, max: COMPONENT_MAX }),
   flip: boolParam(false),
 };
 

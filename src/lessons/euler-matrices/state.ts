@@ -89,13 +89,13 @@ export type Focus = (typeof FOCUS)[number];
 /** How many of the three turns the figure has made (3: the whole rotation). */
 export const STEP_MAX = 3;
 
-const angle = (value: number) => numberParam({ default: value, min: -180, max: 180, digits: 2 });
+const angle = (value: number) => numberParam({ default: value, min: -180, max: 180 });
 
 export const schema = {
   /** §3.1: the angle of R_x(θ), R_y(θ), R_z(θ), degrees. */
   theta: angle(30),
   /** §3.1 axis–angle: the angle α, degrees. */
-  alpha: numberParam({ default: 180, min: -360, max: 360, digits: 2 }),
+  alpha: numberParam({ default: 180, min: -360, max: 360 }),
   /** §3.1 axis–angle: the axis β (normalised for the formula, kept as typed in the URL). */
   axis: vec3Param({ default: { x: 0, y: 0, z: 1 }, min: -100, max: 100, nonZero: true }),
   /** The Euler sequence of the model's three angles (scipy: uppercase intrinsic, lowercase extrinsic). */

@@ -25,7 +25,7 @@ import {
 import type { EulerAngles, Quat, Vec3 } from '../../math';
 import { boolParam, enumParam, numberParam, type Values } from '../../ui/url-state';
 
-const angle = (value: number) => numberParam({ default: value, min: -180, max: 180, digits: 2 });
+const angle = (value: number) => numberParam({ default: value, min: -180, max: 180 });
 
 export const ORDERS = ['XYZ', 'ZYX'] as const;
 export type GimbalOrder = (typeof ORDERS)[number];

@@ -100,7 +100,6 @@ const axisParam: ParamSpec<Vec3> = (() => {
     default: vec3(0, 0, 1),
     min: -1000,
     max: 1000,
-    digits: 4,
     nonZero: true,
   });
   return {
@@ -122,13 +121,13 @@ export const S_MAX = 0.9;
 export const schema = {
   theta: thetaParam,
   u: axisParam,
-  q: vec3Param({ default: vec3(0.3, -1.1, 0.6), min: Q_MIN, max: Q_MAX, digits: 3 }),
+  q: vec3Param({ default: vec3(0.3, -1.1, 0.6), min: Q_MIN, max: Q_MAX }),
   case: enumParam(CASES, '3'),
   step: intParam({ default: 1, min: 1, max: 9 }),
   neg: boolParam(false),
   nonpure: boolParam(false),
-  s: numberParam({ default: 0.3, min: -S_MAX, max: S_MAX, digits: 3 }),
-  p: quatParam({ default: quat(1, 1, 1, 1), digits: 6, nonZero: true }),
+  s: numberParam({ default: 0.3, min: -S_MAX, max: S_MAX }),
+  p: quatParam({ default: quat(1, 1, 1, 1), nonZero: true }),
 };
 
 /** The URL's values as the lesson's state (the URL names the non-pure switch `nonpure`). */

@@ -115,7 +115,7 @@ export const DEFAULT_Q1: Quat = fromAxisAngle(vec3(0.3, 1, 0.4), (150 * Math.PI)
 export const schema = {
   q0: quatParam(DEFAULT_Q0),
   q1: quatParam(DEFAULT_Q1),
-  t: numberParam({ default: 0.35, min: 0, max: 1, digits: 4 }),
+  t: numberParam({ default: 0.35, min: 0, max: 1 }),
   show: methodsParam(METHODS),
   short: boolParam(true),
   follow: enumParam(METHODS, 'slerp'),
