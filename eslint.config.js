@@ -51,8 +51,8 @@ export default tseslint.config(
   {
     files: ['src/render/**/*.ts'],
     rules: restrict(
-      'src/render is three.js glue: it may import three, ./, ../math and ../equations only (not ui, lessons or app).',
-      '^(?!\\./|\\.\\./math(/|$)|\\.\\./equations(/|$)|three(/|$))',
+      "src/render is three.js glue: it may import three, ./, ../math, ../equations and the render worker's URL (virtual:render-worker) only (not ui, lessons or app).",
+      '^(?!\\./|\\.\\./math(/|$)|\\.\\./equations(/|$)|three(/|$)|virtual:render-worker$)',
     ),
   },
   {

@@ -4,3 +4,9 @@ declare module '*/lesson.md' {
   const text: LessonMarkdown;
   export default text;
 }
+
+/** The render worker's URL: a chunk of the app's own build (build/vite-plugin-render-worker.ts). */
+declare module 'virtual:render-worker' {
+  const url: string;
+  export default url;
+}

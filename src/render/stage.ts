@@ -15,7 +15,9 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { createAxes } from './axes';
 import { createLabelLayer, type LabelLayer } from './label-layer';
 import { createMirrorWriter, type MirrorFrame } from './mirror';
-import { CONTEXT_ATTRIBUTES, type FromRenderWorker, type ToRenderWorker } from './render-protocol';
+import renderWorkerUrl from 'virtual:render-worker';
+import type { Painter, PainterEvents } from './local-painter';
+import { type FromRenderWorker, type ToRenderWorker } from './render-protocol';
 
 export interface StageOptions {
   /** Camera start position, world units (the lesson's point must be visible from here). */
@@ -97,79 +99,54 @@ function probeWebGL(): WebGLSupport {
   return support;
 }
 
-/** Where frames are drawn: a renderer on this thread, or one in a render worker. */
-interface Painter {
-  /** The renderer when it lives on this thread. */
-  readonly renderer: THREE.WebGLRenderer | null;
-  /** CSS pixels and the (capped) device pixel ratio. */
-  setSize(width: number, height: number, pixelRatio: number): void;
-  /** Draws the scene as it is now. */
-  paint(): void;
-  dispose(): void;
-}
-
-interface PainterEvents {
-  /** A frame reached the canvas; its drawing buffer is `width` × `height` device pixels. */
-  drawn(width: number, height: number): void;
-  /** The context came back after a loss: draw again. */
-  restored(): void;
-  /** The worker cannot draw this stage (`reason` says why): draw on the page instead. */
-  failed(reason: string): void;
-  /** Nothing the worker draws changed, so no frame went out: only the labels may have moved. */
-  unchanged(): void;
-}
-
-function createLocalPainter(
+/**
+ * A painter on this thread whose renderer is still loading (./local-painter): frames asked for
+ * meanwhile are drawn once it has, by `loaded`. `unavailable` is called instead if the page has no
+ * WebGL2 context for it after all, or the module cannot load.
+ */
+function createDeferredLocalPainter(
   canvas: HTMLCanvasElement,
   antialias: boolean,
   scene: THREE.Scene,
   camera: THREE.Camera,
   events: PainterEvents,
-): Painter | null {
-  let renderer: THREE.WebGLRenderer;
-  try {
-    // Ask for the context ourselves: a null context means "no WebGL" without three.js logging an
-    // error, and passing it to the renderer keeps one context per stage.
-    const gl = canvas.getContext('webgl2', { ...CONTEXT_ATTRIBUTES, antialias });
-    if (!gl) return null;
-    renderer = new THREE.WebGLRenderer({ canvas, context: gl, antialias });
-  } catch {
-    return null;
-  }
-  renderer.outputColorSpace = THREE.SRGBColorSpace;
-  let lost = false;
-  const onLost = (event: Event): void => {
-    event.preventDefault();
-    lost = true;
-  };
-  const onRestored = (): void => {
-    lost = false;
-    events.restored();
-  };
-  canvas.addEventListener('webglcontextlost', onLost);
-  canvas.addEventListener('webglcontextrestored', onRestored);
+  on: { loaded(): void; unavailable(reason: string): void },
+): Painter {
+  let inner: Painter | null = null;
+  let size: [number, number, number] | null = null;
+  let disposed = false;
+  import('./local-painter')
+    .then(({ createLocalPainter }) => {
+      if (disposed) return;
+      inner = createLocalPainter(canvas, antialias, scene, camera, events);
+      if (!inner) return on.unavailable('no WebGL2 context');
+      if (size) inner.setSize(...size);
+      on.loaded();
+    })
+    .catch((error: unknown) => {
+      if (!disposed) on.unavailable(`its renderer did not load (${String(error)})`);
+    });
   return {
-    renderer,
+    local: true,
+    get renderer() {
+      return inner?.renderer ?? null;
+    },
     setSize(width, height, pixelRatio) {
-      renderer.setPixelRatio(pixelRatio);
-      renderer.setSize(width, height, false);
+      size = [width, height, pixelRatio];
+      inner?.setSize(width, height, pixelRatio);
     },
     paint() {
-      if (lost) return;
-      renderer.render(scene, camera);
-      events.drawn(canvas.width, canvas.height);
+      inner?.paint();
     },
     dispose() {
-      canvas.removeEventListener('webglcontextlost', onLost);
-      canvas.removeEventListener('webglcontextrestored', onRestored);
-      renderer.dispose();
-      renderer.forceContextLoss();
+      disposed = true;
+      inner?.dispose();
     },
   };
 }
 
-const startRenderWorker = (): Worker =>
-  new Worker(new URL('./render-worker.ts', import.meta.url), { type: 'module' });
+// A module worker on a chunk of this build: it imports the same three.js chunks as the page.
+const startRenderWorker = (): Worker => new Worker(renderWorkerUrl, { type: 'module' });
 
 const canUseWorker = (): boolean =>
   typeof Worker === 'function' &&
@@ -309,6 +286,7 @@ function createWorkerPainter(
   send({ type: 'start', canvas: offscreen, antialias }, [offscreen]);
 
   return {
+    local: false,
     renderer: null,
     setSize(width, height, pixelRatio) {
       size = { width, height, pixelRatio };
@@ -406,8 +384,19 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
       canvas = document.createElement('canvas');
     }
   }
-  if (webgl.available && !painter)
-    painter = createLocalPainter(canvas, antialias, scene, camera, events);
+  const local = (): Painter =>
+    createDeferredLocalPainter(canvas, antialias, scene, camera, events, {
+      loaded: () => {
+        resize();
+        requestRender();
+      },
+      unavailable: (reason) => {
+        if (disposed) return;
+        console.warn(`The 3D view cannot draw: ${reason}.`);
+        showFallback();
+      },
+    });
+  if (webgl.available && !painter) painter = local();
 
   /**
    * The render worker could not draw (no WebGL in workers, a script that failed to load, a scene
@@ -415,7 +404,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
    * OffscreenCanvas do.
    */
   function drawHere(reason: string): void {
-    if (disposed || !painter || painter.renderer) return;
+    if (disposed || !painter || painter.local) return;
     console.warn(`The 3D view draws on the page instead of in a worker: ${reason}`);
     painter.dispose();
     const fresh = document.createElement('canvas');
@@ -425,11 +414,7 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
     }
     canvas.replaceWith(fresh);
     canvas = fresh;
-    painter = createLocalPainter(canvas, antialias, scene, camera, events);
-    if (!painter) {
-      showFallback();
-      return;
-    }
+    painter = local();
     controls?.disconnect();
     controls?.connect(canvas);
     controls?.listenToKeyEvents(canvas);
