@@ -134,33 +134,38 @@ describe('exports', () => {
     expect(matlabExport({ ...options, shortest: false })).not.toContain('q1 = -q1');
   });
 
+  // The export is run by a real python3 with NumPy and SciPy (matplotlib is optional: the
+  // script plots only if it can import it). Without them the test is skipped, and says why.
   const python = spawnSync('python3', ['-c', 'import numpy, scipy'], { encoding: 'utf8' });
-  it.skipIf(python.status !== 0)(
-    'NumPy/SciPy export runs and prints the same numbers as the lesson',
-    () => {
-      const dir = mkdtempSync(join(tmpdir(), 'slerp-export-'));
-      const run = (opts: typeof options) => {
-        const file = join(dir, 'listing.py');
-        writeFileSync(file, pythonExport(opts));
-        return execFileSync('python3', [file], {
-          encoding: 'utf8',
-          env: { ...process.env, MPLBACKEND: 'Agg' },
-        });
-      };
-      const parse = (text: string, label: string) => {
-        const line = text.split('\n').find((l) => l.startsWith(label))!;
-        return line.slice(label.length).replace(/[[\]]/g, ' ').trim().split(/\s+/).map(Number);
-      };
-      const passive = run(options);
-      expect(close(parse(passive, 'final r ='), replayPaperListing(100).final, 1e-9)).toBe(true);
-      expect(close(parse(passive, 'quat2eul(q) ='), quat2eul([1, 0, 1, 0]), 1e-9)).toBe(true);
-      const end = buildPath('slerp', options.q0, options.q1, true).trail.slice(-3);
-      expect(close(parse(passive, 'lesson trail ends at'), [...end], 1e-9)).toBe(true);
-      const active = run({ ...options, active: true, iterations: 2 });
-      expect(
-        close(parse(active, 'final r ='), replayPaperListing(2, { active: true }).final, 1e-9),
-      ).toBe(true);
-    },
-    30000,
-  );
+  const missing =
+    python.error !== undefined
+      ? `no python3 on the PATH: ${python.error.message}`
+      : python.status !== 0
+        ? `python3 cannot import them: ${python.stderr.trim().split('\n').at(-1) || `exit ${python.status}`}`
+        : null;
+  it('NumPy/SciPy export runs and prints the same numbers as the lesson', (ctx) => {
+    ctx.skip(missing !== null, `skipped: python3 with NumPy and SciPy not found (${missing})`);
+    const dir = mkdtempSync(join(tmpdir(), 'slerp-export-'));
+    const run = (opts: typeof options) => {
+      const file = join(dir, 'listing.py');
+      writeFileSync(file, pythonExport(opts));
+      return execFileSync('python3', [file], {
+        encoding: 'utf8',
+        env: { ...process.env, MPLBACKEND: 'Agg' },
+      });
+    };
+    const parse = (text: string, label: string) => {
+      const line = text.split('\n').find((l) => l.startsWith(label))!;
+      return line.slice(label.length).replace(/[[\]]/g, ' ').trim().split(/\s+/).map(Number);
+    };
+    const passive = run(options);
+    expect(close(parse(passive, 'final r ='), replayPaperListing(100).final, 1e-9)).toBe(true);
+    expect(close(parse(passive, 'quat2eul(q) ='), quat2eul([1, 0, 1, 0]), 1e-9)).toBe(true);
+    const end = buildPath('slerp', options.q0, options.q1, true).trail.slice(-3);
+    expect(close(parse(passive, 'lesson trail ends at'), [...end], 1e-9)).toBe(true);
+    const active = run({ ...options, active: true, iterations: 2 });
+    expect(
+      close(parse(active, 'final r ='), replayPaperListing(2, { active: true }).final, 1e-9),
+    ).toBe(true);
+  }, 30000);
 });
