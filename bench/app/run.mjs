@@ -77,7 +77,12 @@ async function firstVisit(hash) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   const page = await context.newPage();
   const sizes = [];
+  // Once per URL: the page and its render worker ask for the same chunks, and a static host's
+  // cache headers (tests/e2e/server.mjs) make the second ask a cache hit, not a transfer.
+  const seen = new Set();
   page.on('requestfinished', (request) => {
+    if (seen.has(request.url())) return;
+    seen.add(request.url());
     sizes.push(
       Promise.all([request.sizes(), request.response()]).then(([s, response]) => {
         // A worker's own requests report a body size of 0: take the transferred (gzipped)

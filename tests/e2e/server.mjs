@@ -77,9 +77,12 @@ export function startServer({ port = 4173, dist = resolve('dist'), host = '127.0
 }
 
 function send(req, res, status, ext, body) {
+  // As a static host serves a Vite build: the hashed files under assets/ never change, so the
+  // page and its render worker share one download of each; anything else is asked for afresh.
+  const hashed = status === 200 && req.url?.startsWith(`${SUBPATH}assets/`);
   const headers = {
     'Content-Type': TYPES[ext] ?? 'application/octet-stream',
-    'Cache-Control': 'no-store',
+    'Cache-Control': hashed ? 'public, max-age=31536000, immutable' : 'no-store',
   };
   const gzip =
     COMPRESSIBLE.has(ext) && /\bgzip\b/.test(String(req.headers['accept-encoding'] ?? ''));
