@@ -7,7 +7,7 @@ import type { Page } from '@playwright/test';
 import { deepLink, ERRATA } from '../../src/equations';
 import { fromEuler, toMatrix } from '../../src/math';
 import type { EulerSequence } from '../../src/math';
-import { expect, openLesson, seriousA11yViolations, test } from './fixtures';
+import { expect, openLesson, seriousA11yViolations, settledHash, test } from './fixtures';
 
 const DEG = Math.PI / 180;
 
@@ -32,6 +32,29 @@ const reference = (angles: readonly number[], seq: EulerSequence) =>
   );
 
 test.describe('lesson euler-matrices', () => {
+  test('a ZYX link names its angles yaw, pitch, roll, and an older phi/theta2/psi link is read in order, with a note', async ({
+    page,
+  }) => {
+    await openLesson(page, 'euler-matrices', { query: 'seq=ZYX&phi=10&theta2=80&psi=-20' });
+    const note = page.locator('.euler-link-note');
+    await expect(note).toContainText('ψ = 10°, θ = 80°, φ = −20°');
+    const yaw = page.getByRole('slider', { name: 'ψ about z', exact: true });
+    await expect(yaw).toHaveValue('10');
+    await expect(page.getByRole('slider', { name: 'θ about y′', exact: true })).toHaveValue('80');
+    expectMatrix(await drawnMatrix(page), reference([10, 80, -20], 'ZYX'));
+    await yaw.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(note).toHaveCount(0);
+    const hash = await settledHash(page);
+    const params = new URLSearchParams(hash.split('?')[1]);
+    expect([params.get('yaw'), params.get('pitch'), params.get('roll')]).toEqual([
+      '11',
+      '80',
+      '-20',
+    ]);
+    expect(params.has('phi') || params.has('theta2') || params.has('psi')).toBe(false);
+  });
+
   test('draws the airplane with the math module’s matrix for each sequence', async ({ page }) => {
     await openLesson(page, 'euler-matrices', { query: 'phi=30&theta2=50&psi=70' });
     expectMatrix(await drawnMatrix(page), reference([30, 50, 70], 'ZXZ'));

@@ -21,12 +21,26 @@ import { parts } from './parts';
 import { stageDescription, statusText } from './readout';
 import { createEulerScene } from './scene';
 import { figureOf } from './figure';
-import { STEP_MAX, appliedOf, schema, type EulerState } from './state';
+import {
+  STEP_MAX,
+  angleNamesOf,
+  angleNamesSchema,
+  appliedOf,
+  positionalOf,
+  schema,
+  withAngleNames,
+  type EulerState,
+} from './state';
 import './style.css';
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
   const { stage, slots, url, reducedMotion } = context;
-  let state: EulerState = url.read(schema);
+  const read = withAngleNames(url.read(schema), url.read(angleNamesSchema));
+  let state: EulerState = read.state;
+  const writeUrl = (s: EulerState): void => {
+    url.write(schema, positionalOf(s));
+    url.write(angleNamesSchema, angleNamesOf(s));
+  };
 
   stage.setView([4.4, 2.9, 2.4]);
   const scene = createEulerScene(stage);
@@ -116,6 +130,14 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   };
   // Once the turns have been shown one by one, their frames stay as ghosts at the end too.
   let walked = state.step < STEP_MAX;
+  // How an older link's angles were read: shown above the controls until something changes.
+  const linkNote = read.note ? document.createElement('p') : null;
+  if (linkNote) {
+    linkNote.className = 'lesson-status euler-link-note';
+    linkNote.setAttribute('role', 'status');
+    linkNote.textContent = read.note;
+    slots.controls.prepend(linkNote);
+  }
   const model = createModelControls(
     slots.controls,
     state,
@@ -166,7 +188,8 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     )
       walked = false;
     state = { ...state, ...patch };
-    url.write(schema, state);
+    writeUrl(state);
+    linkNote?.remove();
     model.set(state, patch, source);
     for (const view of inline) view.set(state, patch, source);
     render();

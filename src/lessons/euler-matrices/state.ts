@@ -116,6 +116,81 @@ export const schema = {
   focus: enumParam(FOCUS, 'none'),
 };
 
+/**
+ * The model's angles under the names the sequence shows them by, so that a link reads as the
+ * sliders do: φ, θ, ψ (`phi`, `theta2`, `psi`, in {@link schema}) for the proper Euler orders;
+ * yaw ψ, pitch θ, roll φ (`yaw`, `pitch`, `roll`) for ZYX, as in the gimbal lesson; α, β, γ
+ * (`alpha2`, `beta`, `gamma`) for the other Tait–Bryan orders. (`theta2` and `alpha2` because
+ * §3.1's own θ and α are `theta` and `alpha`.) A name that is absent reads as NaN.
+ */
+const named = () => numberParam({ default: Number.NaN, min: -180, max: 180 });
+export const angleNamesSchema = {
+  yaw: named(),
+  pitch: named(),
+  roll: named(),
+  alpha2: named(),
+  beta: named(),
+  gamma: named(),
+};
+type AngleNames = { -readonly [K in keyof typeof angleNamesSchema]: number };
+
+/** The link names of `seq`'s three angles, in order, or null for the proper orders' phi/theta2/psi. */
+export function linkNamesOf(
+  seq: Sequence,
+): readonly [keyof AngleNames, keyof AngleNames, keyof AngleNames] | null {
+  const order = orderOf(seq);
+  if (isProper(order)) return null;
+  return order === 'ZYX' ? ['yaw', 'pitch', 'roll'] : ['alpha2', 'beta', 'gamma'];
+}
+
+/** The named angles to write for `s`: its sequence's names; the others stay absent. */
+export function angleNamesOf(s: EulerState): AngleNames {
+  const out: AngleNames = { yaw: NaN, pitch: NaN, roll: NaN, alpha2: NaN, beta: NaN, gamma: NaN };
+  const names = linkNamesOf(s.seq);
+  if (names) [out[names[0]], out[names[1]], out[names[2]]] = [s.phi, s.theta2, s.psi];
+  return out;
+}
+
+/** The state's params for {@link schema}: a Tait–Bryan order's angles go under their own names. */
+export function positionalOf(s: EulerState): EulerState {
+  if (!linkNamesOf(s.seq)) return s;
+  const d = schema;
+  return { ...s, phi: d.phi.default, theta2: d.theta2.default, psi: d.psi.default };
+}
+
+/**
+ * The state a link gives, and how it was read when that needs saying. The angles come from the
+ * sequence's own names; a link written before they existed gives them as `phi`, `theta2`, `psi`
+ * in order (first, second, third), and is read so, with a note.
+ */
+export function withAngleNames(
+  positional: EulerState,
+  names: AngleNames,
+): { state: EulerState; note: string | null } {
+  const keys = linkNamesOf(positional.seq);
+  if (!keys) return { state: positional, note: null };
+  const given = keys.map((k) => names[k]);
+  if (given.some((v) => Number.isFinite(v))) {
+    const [a, b, c] = given.map((v, i) =>
+      Number.isFinite(v) ? v : [positional.phi, positional.theta2, positional.psi][i]!,
+    ) as [number, number, number];
+    return { state: { ...positional, phi: a, theta2: b, psi: c }, note: null };
+  }
+  const d = schema;
+  const old =
+    positional.phi !== d.phi.default ||
+    positional.theta2 !== d.theta2.default ||
+    positional.psi !== d.psi.default;
+  const [n1, n2, n3] = angleNames(positional.seq);
+  const deg = (v: number): string => `${v}°`.replace(/^-/, '\u2212');
+  return {
+    state: positional,
+    note: old
+      ? `This link gives the ${orderOf(positional.seq)} angles as phi, theta2, psi, the names older links used for every order; they were read in order, as ${n1} = ${deg(positional.phi)}, ${n2} = ${deg(positional.theta2)}, ${n3} = ${deg(positional.psi)}. Links now name them ${keys.join(', ')}.`
+      : null,
+  };
+}
+
 export interface EulerState {
   readonly theta: number;
   readonly alpha: number;

@@ -6,6 +6,10 @@ import {
   rotationOf,
   schema,
   type EulerState,
+  angleNamesOf,
+  angleNamesSchema,
+  positionalOf,
+  withAngleNames,
 } from '../../../src/lessons/euler-matrices/state';
 import { readParams, writeParams } from '../../../src/ui/url-state';
 
@@ -70,5 +74,54 @@ describe('the euler-matrices URL state', () => {
   it('shows radians with a proper minus sign', () => {
     expect(radiansText(-30)).toBe('\u22120.524 rad');
     expect(radiansText(0)).toBe('0.000 rad');
+  });
+});
+
+describe('the euler-matrices link names', () => {
+  const read = (query: string) => {
+    const params = new URLSearchParams(query);
+    return withAngleNames(
+      readParams(schema, params).values,
+      readParams(angleNamesSchema, params).values,
+    );
+  };
+  const write = (s: EulerState): URLSearchParams => {
+    const params = new URLSearchParams();
+    writeParams(schema, positionalOf(s), params);
+    writeParams(angleNamesSchema, angleNamesOf(s), params);
+    return params;
+  };
+
+  it('names ZYX’s angles yaw, pitch and roll, as its sliders ψ, θ, φ do, and reads them back', () => {
+    const base = read('').state;
+    const s: EulerState = { ...base, seq: 'ZYX', phi: 10, theta2: 89.9, psi: -20 };
+    const params = write(s);
+    expect([params.get('yaw'), params.get('pitch'), params.get('roll')]).toEqual([
+      '10',
+      '89.9',
+      '-20',
+    ]);
+    expect(params.has('phi') || params.has('theta2') || params.has('psi')).toBe(false);
+    const back = read(params.toString());
+    expect(back.state).toEqual(s);
+    expect(back.note).toBeNull();
+  });
+
+  it('names the other Tait–Bryan orders’ angles alpha2, beta, gamma, and the proper orders’ phi, theta2, psi', () => {
+    const base = read('').state;
+    const xyz = write({ ...base, seq: 'xyz', phi: 1, theta2: 2, psi: 3 });
+    expect([xyz.get('alpha2'), xyz.get('beta'), xyz.get('gamma')]).toEqual(['1', '2', '3']);
+    const zxz = write({ ...base, seq: 'ZXZ', phi: 1, theta2: 2, psi: 3 });
+    expect([zxz.get('phi'), zxz.get('theta2'), zxz.get('psi')]).toEqual(['1', '2', '3']);
+    expect(zxz.has('yaw') || zxz.has('alpha2')).toBe(false);
+  });
+
+  it('reads an older ZYX link’s phi, theta2, psi in order, and says so', () => {
+    const old = read('seq=ZYX&phi=10&theta2=80&psi=-20');
+    expect([old.state.phi, old.state.theta2, old.state.psi]).toEqual([10, 80, -20]);
+    expect(old.note).toMatch(/read in order, as ψ = 10°, θ = 80°, φ = −20°/);
+    expect(old.note).toContain('yaw, pitch, roll');
+    // A proper order's link is not old: its names have not changed.
+    expect(read('seq=ZXZ&phi=10&theta2=80&psi=-20').note).toBeNull();
   });
 });
