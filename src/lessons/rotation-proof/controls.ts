@@ -26,6 +26,7 @@ import {
   S_MAX,
   axisAngles,
   axisFromAngles,
+  CASE_NOTES,
   caseNote,
   turnOf,
   type ProofCase,
@@ -133,9 +134,29 @@ export function createProofControls(
   casePanel.className = 'rp-case-panel';
   casePanel.id = panelId;
   casePanel.setAttribute('role', 'tabpanel');
+  // Every sentence the note can say, stacked in one grid cell with only the current one shown: the
+  // box is as tall as the longest, so a new case does not move the walk and the text below it
+  // (which then all had to be painted again).
   const note = document.createElement('p');
   note.className = 'rp-note';
   note.setAttribute('role', 'status');
+  const noteLines = new Map(
+    Object.values(CASE_NOTES).map((text) => {
+      const line = document.createElement('span');
+      line.className = 'rp-note-line';
+      line.textContent = text;
+      note.append(line);
+      return [text as string, line] as const;
+    }),
+  );
+  let shownNote: HTMLElement | null = null;
+  const showNote = (text: string): void => {
+    const line = noteLines.get(text);
+    if (!line || line === shownNote) return;
+    shownNote?.classList.remove('is-current');
+    line.classList.add('is-current');
+    shownNote = line;
+  };
   const stepper = createStepper((delta) => {
     const state = get();
     const step = Math.min(STEP_COUNTS[state.case], Math.max(1, state.step + delta));
@@ -309,7 +330,7 @@ export function createProofControls(
       elevationSlider.set(Math.round(elevation));
     }
     if (keep !== 'q') for (const { axis, slider } of qSliders) slider.set(state.q[axis]);
-    setText(note, caseNote(state));
+    showNote(caseNote(state));
     caseButtons.forEach((b, i) => {
       const on = CASES[i] === state.case;
       setAttr(b, 'aria-selected', String(on));

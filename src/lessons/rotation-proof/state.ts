@@ -261,17 +261,22 @@ export function caseVector(s: ProofState): { vector: Vec3; substituted: boolean 
 }
 
 /** The note under the case selector for what the figure is showing. */
+/** Every sentence {@link caseNote} can say, so that the box can be as tall as the longest. */
+export const CASE_NOTES = {
+  one: 'Case 1: q = u. The figure uses u itself; R leaves it where it is.',
+  twoAlong:
+    'Case 2: q ⟂ u. Your q lies along u, so it has no perpendicular part: the figure uses a vector of the same length perpendicular to u instead.',
+  two: 'Case 2: q ⟂ u. The figure uses the part of your q perpendicular to u; R turns it by 2θ in the plane across u.',
+  threeZero: 'Case 3: q = 0, and R maps 0 to 0. Move a q slider to see it turn.',
+  three:
+    'Case 3: any q. It is the sum q∥ + q⊥ of a part along u (case 1: fixed) and a part across u (case 2: turned by 2θ).',
+} as const;
+
 export function caseNote(s: ProofState): string {
   const { substituted } = caseVector(s);
-  if (s.case === '1') return 'Case 1: q = u. The figure uses u itself; R leaves it where it is.';
-  if (s.case === '2') {
-    return substituted
-      ? 'Case 2: q ⟂ u. Your q lies along u, so it has no perpendicular part: the figure uses a vector of the same length perpendicular to u instead.'
-      : 'Case 2: q ⟂ u. The figure uses the part of your q perpendicular to u; R turns it by 2θ in the plane across u.';
-  }
-  return length(s.q) === 0
-    ? 'Case 3: q = 0, and R maps 0 to 0. Move a q slider to see it turn.'
-    : 'Case 3: any q. It is the sum q∥ + q⊥ of a part along u (case 1: fixed) and a part across u (case 2: turned by 2θ).';
+  if (s.case === '1') return CASE_NOTES.one;
+  if (s.case === '2') return substituted ? CASE_NOTES.twoAlong : CASE_NOTES.two;
+  return length(s.q) === 0 ? CASE_NOTES.threeZero : CASE_NOTES.three;
 }
 
 /** Rodrigues' rotation of v by `angle` about the unit axis u: independent of quaternions. */
