@@ -164,8 +164,8 @@ export function generalProduct(
     id: 'general',
     label: '§2.2',
     title: 'The product with scalar parts',
-    symbolic: String.raw`\mathbf{q}\mathbf{r} = (a_1a_2 - \mathbf{v}_1\cdot\mathbf{v}_2) + (a_1\mathbf{v}_2 + a_2\mathbf{v}_1 + \mathbf{v}_1	imes\mathbf{v}_2)`,
-    substituted: String.raw`egin{aligned} a_1a_2 - \mathbf{v}_1\cdot\mathbf{v}_2 &= ${factor(a1)} \cdot ${factor(a2)} - ${factor(dot3(v1, v2))} = ${num(scalar)} \ a_1\mathbf{v}_2 &= ${pureTex(vec(a1v2))} \ a_2\mathbf{v}_1 &= ${pureTex(vec(a2v1))} \ \mathbf{v}_1	imes\mathbf{v}_2 &= ${pureTex(vec(vxv))} \ 	ext{sum} &= ${quatTex(formula)} \ 	ext{Hamilton product} &= ${quatTex(product)} \end{aligned}`,
+    symbolic: String.raw`\mathbf{q}\mathbf{r} = (a_1a_2 - \mathbf{v}_1\cdot\mathbf{v}_2) + (a_1\mathbf{v}_2 + a_2\mathbf{v}_1 + \mathbf{v}_1\times\mathbf{v}_2)`,
+    substituted: String.raw`\begin{aligned} a_1a_2 - \mathbf{v}_1\cdot\mathbf{v}_2 &= ${factor(a1)} \cdot ${factor(a2)} - ${factor(dot3(v1, v2))} = ${num(scalar)} \\ a_1\mathbf{v}_2 &= ${pureTex(vec(a1v2))} \\ a_2\mathbf{v}_1 &= ${pureTex(vec(a2v1))} \\ \mathbf{v}_1\times\mathbf{v}_2 &= ${pureTex(vec(vxv))} \\ \text{sum} &= ${quatTex(formula)} \\ \text{Hamilton product} &= ${quatTex(product)} \end{aligned}`,
     check: checkResidual(quatDistance(formula, product), quatScale(formula, product)),
     notes: [
       s.a1 === 0 && s.a2 === 0
