@@ -21,7 +21,12 @@ describe('the source text', () => {
         readFileSync(path, 'utf8')
           .split('\n')
           .flatMap((line, i) =>
-            /[\x00-\x09\x0b\x0c\x0e-\x1f\x7f]/.test(line) ? [`${path}:${i + 1}`] : [],
+            [...line].some((c) => {
+              const code = c.charCodeAt(0);
+              return (code < 0x20 && code !== 0x0d) || code === 0x7f;
+            })
+              ? [`${path}:${i + 1}`]
+              : [],
           ),
       );
     expect(bad).toEqual([]);
