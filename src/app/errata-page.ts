@@ -5,6 +5,7 @@
  * `#/errata?entry=E6` scrolls to and highlights one entry (the equation panels link here).
  */
 import { ERRATA, deepLink, type ErratumEntry, type ErratumKind } from '../equations';
+import { PANEL_LABELS } from '../equations/errata';
 import { lessons } from '../lessons/registry';
 import { renderTex } from '../ui/katex';
 import { bindPunctuation, InlineTex, punctuatedTex } from '../ui/math-text';
@@ -19,27 +20,21 @@ const KIND_LABEL: Record<ErratumKind, string> = {
   matlab: 'MATLAB example',
 };
 
-/** Panel labels for the "see it live" link, by EquationView id. */
-const EQUATION_LABEL: Record<string, string> = {
-  def201: 'Def 2.0.1',
-  table1: 'Table 1',
-  eq1: 'Eq 1',
-  thm211: 'Thm 2.1.1',
-  eq2: 'Eq 2',
-  eq3: 'Eq 3',
-  eq4: 'Eq 4',
-  thm221: 'Thm 2.2.1',
-  thm222: 'Thm 2.2.2',
-  's31-rx': '§3.1 R_x',
-  's31-ry': '§3.1 R_y',
-  's31-rz': '§3.1 R_z',
-  's31-axis-angle': '§3.1 axis–angle quaternion',
-  's32-r': '§3.2 R',
-  's41-r': '§4.1 R',
-  's41-lock': '§4.1 R at β = π/2',
-  eq5: 'Eq 5',
-  eq6: 'Eq 6',
-};
+/**
+ * The "see it live" link's text: the lesson, then where in it to look, by the label its panel
+ * shows ({@link PANEL_LABELS}, so that no link can lack one), or by the section's heading where no
+ * panel shows the entry; then what the panel shows there (the printed form, or a failing check).
+ */
+export function linkText(entry: ErratumEntry): string {
+  const { link } = entry;
+  const lesson = lessons.find((l) => l.id === link.lesson);
+  const parts = [lesson ? `${lesson.title} (${lesson.section})` : link.lesson];
+  if (link.equation) parts.push(PANEL_LABELS[link.equation]);
+  else if (link.section) parts.push(`section “${link.section}”`);
+  if (link.printed) parts.push('as printed');
+  else if (link.fails) parts.push('where it fails');
+  return `See it live: ${parts.join(', ')} →`;
+}
 
 /** Splits TeX at its top-level `\text{…}` groups: prose becomes HTML text so that it wraps. */
 export function splitProse(tex: string): { prose: boolean; text: string }[] {
@@ -111,10 +106,7 @@ function math(tex: string): HTMLElement {
 }
 
 function entryCard(entry: ErratumEntry): HTMLElement {
-  const lesson = lessons.find((l) => l.id === entry.link.lesson);
   const href = deepLink(entry.link);
-  const where = entry.link.equation ? EQUATION_LABEL[entry.link.equation] : undefined;
-  const linkText = `See it live: ${lesson ? `${lesson.title} (${lesson.section})` : entry.link.lesson}${where ? `, ${where}` : ''}${entry.link.printed ? ', as printed' : ''} →`;
   const card = el(
     'article',
     {
@@ -157,7 +149,7 @@ function entryCard(entry: ErratumEntry): HTMLElement {
       ),
     ),
     el('p', { className: 'erratum-why', text: entry.why }),
-    el('p', { className: 'erratum-link' }, el('a', { attrs: { href }, text: linkText })),
+    el('p', { className: 'erratum-link' }, el('a', { attrs: { href }, text: linkText(entry) })),
   );
   return card;
 }

@@ -6,7 +6,8 @@
  *
  * Deep-link state uses each lesson's URL params (documented per lesson below, see
  * {@link LESSON_PARAMS}); `eq=<panel id>` names the panel to scroll to and `printed=1` asks it to
- * start in "show as printed".
+ * start in "show as printed". The link text names the panel by its label ({@link PANEL_LABELS}),
+ * or, where no panel shows the entry, the section to read.
  */
 
 export type LessonId =
@@ -30,12 +31,59 @@ export interface ErratumEntry {
     readonly lesson: LessonId;
     /** The lesson's URL params for a case that shows the difference. */
     readonly params: Readonly<Record<string, string>>;
-    /** The panel id (EquationView.id) that shows it live, if there is one. */
-    readonly equation?: string;
-    /** Open that panel in "show as printed". */
+    /** The panel that shows it live (its EquationView.id), if there is one. */
+    readonly equation?: PanelId;
+    /** Open that panel in "show as printed": the printed form's check fails there. */
     readonly printed?: boolean;
+    /**
+     * The panel's own check fails there: a precondition entry whose link breaks the
+     * precondition (Eq 2 with scalar parts), so the difference shows.
+     */
+    readonly fails?: boolean;
+    /**
+     * Where to look when no panel shows it: the heading of the lesson's section, as the lesson
+     * prints it. A link can only scroll to a panel (`eq`), so the link text names the section.
+     */
+    readonly section?: string;
+    /**
+     * Live values of the lesson's text (`:live[id]` in its lesson.md) that the entry quotes, as
+     * the linked view shows them: the numbers in `why` are the ones on screen.
+     */
+    readonly live?: Readonly<Record<string, string>>;
   };
 }
+
+/**
+ * The panels a deep link opens, by EquationView.id, each with the label its head shows
+ * (EquationView.label): the errata page names a link's target with it, so that a link cannot name
+ * a panel without a label. tests/equations/errata.test.ts builds each linked panel from its
+ * lesson's own code and compares the labels; the browser test reads them off the panels.
+ */
+export const PANEL_LABELS = {
+  def201: 'Def 2.0.1',
+  table1: 'Table 1',
+  thm211: 'Thm 2.1.1',
+  thm212: 'Thm 2.1.2',
+  eq2: 'Eq 2',
+  eq3: 'Eq 3',
+  eq4: 'Eq 4',
+  thm222: 'Thm 2.2.2',
+  case2: 'Case 2',
+  case3: 'Case 3',
+  's31-rz': '§3.1 R_z(θ)',
+  's31-axis-angle': '§3.1 axis–angle',
+  's32-r': '§3.2 R',
+  's32-recover': '§3.2 inverse',
+  's33-inverse': '§3.3.1 R⁻¹',
+  's33-neg': '§3.3.4 −q',
+  's41-r': '§4.1 R',
+  's41-lock': '§4.1 R, β = π/2',
+  's41-quat': '§4.1 q',
+  eq5: 'Eq 5',
+} as const satisfies Readonly<Record<string, string>>;
+
+/** The id of a panel a deep link may open. */
+export type PanelId = keyof typeof PANEL_LABELS;
 
 /**
  * The URL params each lesson reads, as the deep links here use them. Lessons own their schemas;
@@ -52,6 +100,8 @@ export const LESSON_PARAMS: Readonly<Record<LessonId, Readonly<Record<string, st
   'cross-product': {
     q: 'vector x,y,z (pure quaternion q)',
     r: 'vector x,y,z (pure quaternion r)',
+    a1: 'the scalar part of q (0: pure, as Eq 2 to Eq 4 assume)',
+    a2: 'the scalar part of r (0: pure)',
     flip: '1: the figure shows r × q and the curl from r to q',
   },
   'rotation-proof': {
@@ -83,7 +133,13 @@ export const LESSON_PARAMS: Readonly<Record<LessonId, Readonly<Record<string, st
     pitch: 'θ in degrees (order ZYX)',
     roll: 'φ in degrees (order ZYX)',
   },
-  slerp: { q0: 'quaternion w,x,y,z', q1: 'quaternion w,x,y,z', t: 't in [0, 1]' },
+  slerp: {
+    q0: 'quaternion w,x,y,z',
+    q1: 'quaternion w,x,y,z',
+    t: 't in [0, 1]',
+    show: 'the methods drawn, a comma list of slerp, nlerp, lerp, euler',
+    n: 'the MATLAB listing’s iterations, 2 … 100',
+  },
 };
 
 /** `#/<lesson>?<params>&eq=<id>&printed=1` for an entry. */
@@ -158,7 +214,7 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\text{Figure 3 shows the cycle diagram}`,
     correct: T`\text{Figure 1 shows the cycle diagram}`,
     why: 'The cycle diagram is Figure 1; Figure 3 is roll, pitch and yaw.',
-    link: { lesson: 'algebra', params: {} },
+    link: { lesson: 'algebra', params: {}, section: 'The quaternion group' },
   },
   {
     id: 'P1',
@@ -167,7 +223,7 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\text{every subgroup of the quaternions is normal (Hamiltonian)}`,
     correct: T`\text{true of } Q_8 = \{\pm 1, \pm\mathbf{i}, \pm\mathbf{j}, \pm\mathbf{k}\}\text{, not of } \mathbb{H}^{\times} \text{ or the unit quaternions}`,
     why: 'Q8 is Hamiltonian, but the nonzero and the unit quaternions have non-normal subgroups (e.g. the rotations about one axis).',
-    link: { lesson: 'algebra', params: {} },
+    link: { lesson: 'algebra', params: {}, section: 'The quaternion group' },
   },
   {
     id: 'E5',
@@ -185,7 +241,12 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`-S(\mathbf{q}\mathbf{r}) = x_1 x_2 + y_1 y_2 + z_1 z_2`,
     correct: T`\text{for pure } \mathbf{q}, \mathbf{r}; \text{ in general } \mathbf{q}\mathbf{r} = (a_1 a_2 - \mathbf{v}_1 \cdot \mathbf{v}_2,\ a_1 \mathbf{v}_2 + a_2 \mathbf{v}_1 + \mathbf{v}_1 \times \mathbf{v}_2)`,
     why: 'A scalar part adds a₁a₂ to S(qr), so Eq 2 and Eq 4 hold for pure quaternions only; slerp’s 4D dot product is S(q r*).',
-    link: { lesson: 'cross-product', params: { q: '1,2,3', r: '4,5,6' }, equation: 'eq2' },
+    link: {
+      lesson: 'cross-product',
+      params: { q: '1,2,3', r: '4,5,6', a1: '1', a2: '2' },
+      equation: 'eq2',
+      fails: true,
+    },
   },
   {
     id: 'E6',
@@ -208,7 +269,12 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\mathbf{q}\mathbf{r} = -(\mathbf{q} \cdot \mathbf{r}) + (\mathbf{q} \times \mathbf{r})`,
     correct: T`\text{pure } \mathbf{q}, \mathbf{r} \text{ only; in general } (a_1 a_2 - \mathbf{v}_1 \cdot \mathbf{v}_2,\ a_1 \mathbf{v}_2 + a_2 \mathbf{v}_1 + \mathbf{v}_1 \times \mathbf{v}_2)`,
     why: 'Eq 4 drops the terms with the scalar parts, which vanish only for pure quaternions.',
-    link: { lesson: 'cross-product', params: { q: '1,2,3', r: '-2,1,0.5' }, equation: 'eq4' },
+    link: {
+      lesson: 'cross-product',
+      params: { q: '1,2,3', r: '-2,1,0.5', a1: '1', a2: '2' },
+      equation: 'eq4',
+      fails: true,
+    },
   },
   {
     id: 'P4',
@@ -219,8 +285,9 @@ export const ERRATA: readonly ErratumEntry[] = [
     why: 'The polar form needs u² = −1, which holds for pure unit quaternions only; Case 2’s uqu = q is right.',
     link: {
       lesson: 'rotation-proof',
-      params: { theta: '45', u: '0,0,1', q: '1,0,0', case: '2' },
+      params: { theta: '45', u: '0,0,1', q: '1,0,0', case: '2', nonpure: '1', s: '0.5' },
       equation: 'thm222',
+      fails: true,
     },
   },
   {
@@ -298,7 +365,7 @@ export const ERRATA: readonly ErratumEntry[] = [
     link: {
       lesson: 'euler-matrices',
       params: { phi: '30', theta2: '0', psi: '70' },
-      equation: 's32-r',
+      equation: 's32-recover',
     },
   },
   {
@@ -316,11 +383,13 @@ export const ERRATA: readonly ErratumEntry[] = [
     where: '§3.3.1, "triple the computation"',
     printed: T`\text{Euler interpolation needs triple the computation}`,
     correct: T`\text{the path is the problem: not the shortest arc, and not constant speed}`,
-    why: 'Interpolating three angles is cheap, but in one measured case the path swept 239° where the shortest arc was 147°.',
+    why: 'Interpolating three angles is cheap, but the path is long: for the slerp lesson’s default keys, q₀ = 30° about x and q₁ = 150° about (0.3, 1, 0.4), the Euler-angle path turns through 274° in all, where the shortest arc turns 143°.',
     link: {
       lesson: 'slerp',
-      params: { q0: '1,0,0,0', q1: '0.5,0.5,0.5,0.5', t: '0.5' },
-      equation: 'eq6',
+      // The default keys (the "Four paths" preset), with only the two paths compared drawn.
+      params: { show: 'slerp,euler' },
+      section: '4.2.1 Animation',
+      live: { 'euler-swept': '274°', 'slerp-swept': '143°' },
     },
   },
   {
@@ -330,9 +399,10 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\text{only } \mathbf{q} \text{ and } -\mathbf{q} \text{ represent a rotation}`,
     correct: T`\text{true of unit quaternions; with } \mathbf{q}\mathbf{v}\mathbf{q}^{-1} \text{ any } \lambda\mathbf{q},\ \lambda \neq 0 \text{, gives the same rotation}`,
     why: 'Scaling q by λ scales q⁻¹ by 1/λ, so the rotation q v q⁻¹ does not change.',
+    // No lesson scales a quaternion by λ: the link shows the unit case, −r turning q as r does.
     link: {
       lesson: 'rotation-proof',
-      params: { theta: '45', u: '0,0,1', q: '1,0,0' },
+      params: { theta: '45', u: '0,0,1', q: '1,0,0', neg: '1' },
       equation: 'thm222',
     },
   },
@@ -360,7 +430,7 @@ export const ERRATA: readonly ErratumEntry[] = [
     link: {
       lesson: 'gimbal',
       params: { alpha: '20', beta: '90', gamma: '30' },
-      equation: 's41-lock',
+      equation: 's41-quat',
     },
   },
   {
@@ -422,8 +492,9 @@ export const ERRATA: readonly ErratumEntry[] = [
     why: 'The normalised q is +90° about +y (active), but the Aerospace Toolbox quatrotate applies q⁻¹ v q, so the plotted tips circle the other way in the plane y = 0.5.',
     link: {
       lesson: 'slerp',
-      params: { q0: '1,0,0,0', q1: '0.7071,0,0.7071,0', t: '0.01' },
-      equation: 'eq6',
+      // The paper's keys p = [1 0 0 0], q = [1 0 1 0] at t = 1/100: one step of the listing.
+      params: { q0: '1,0,0,0', q1: '1,0,1,0', t: '0.01' },
+      section: 'The paper’s MATLAB example (Figures 6 and 7)',
     },
   },
   {
@@ -435,8 +506,9 @@ export const ERRATA: readonly ErratumEntry[] = [
     why: 'The listing’s q is a pure 90° pitch, where ZYX angles lock; quat2eul is in a different toolbox whose convention differs from quatrotate’s by a conjugate.',
     link: {
       lesson: 'gimbal',
-      params: { alpha: '0', beta: '90', gamma: '0' },
-      equation: 's41-lock',
+      // quat2eul's own answer, yaw 0, pitch 90°, roll 0 in ZYX: the quaternion and its angles.
+      params: { order: 'ZYX', yaw: '0', pitch: '90', roll: '0' },
+      equation: 's41-quat',
     },
   },
   {
@@ -448,8 +520,8 @@ export const ERRATA: readonly ErratumEntry[] = [
     why: 'Both numbers are right in a sense: N = 2 steps draw 3 vectors.',
     link: {
       lesson: 'slerp',
-      params: { q0: '1,0,0,0', q1: '0.7071,0,0.7071,0', t: '0.5' },
-      equation: 'eq5',
+      params: { q0: '1,0,0,0', q1: '1,0,1,0', t: '0.5', n: '2' },
+      section: 'The paper’s MATLAB example (Figures 6 and 7)',
     },
   },
 ];

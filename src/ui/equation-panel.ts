@@ -1059,6 +1059,7 @@ export function mountEquationPanels<S>(
         target.element.tabIndex = -1;
         target.element.focus({ preventScroll: true });
         target.element.scrollIntoView({ block: 'start' });
+        holdInView(target.element);
       });
     }
   }
@@ -1077,4 +1078,35 @@ export function mountEquationPanels<S>(
       container.remove();
     },
   };
+}
+
+/**
+ * Keeps a panel just scrolled to where it landed while the prose above it is first laid out. That
+ * prose is skipped until near the view (content-visibility: auto, app/styles.css), so the scroll
+ * was computed with its estimated heights; as it renders at its real ones the panel moves, and its
+ * head could end above the top of the screen. Stops at the reader's first scroll, key or touch,
+ * once the panel has stayed put for a while, or after two seconds.
+ */
+function holdInView(element: HTMLElement): void {
+  const landed = element.getBoundingClientRect().top;
+  const start = performance.now();
+  let still = 0;
+  let stopped = false;
+  const events = ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const;
+  const stop = (): void => {
+    stopped = true;
+    for (const type of events) window.removeEventListener(type, stop, true);
+  };
+  for (const type of events) window.addEventListener(type, stop, { capture: true, passive: true });
+  const check = (): void => {
+    if (stopped || !element.isConnected) return stop();
+    const drift = element.getBoundingClientRect().top - landed;
+    if (Math.abs(drift) > 0.5) {
+      window.scrollBy(0, drift);
+      still = 0;
+    } else still += 1;
+    if (still > 20 || performance.now() - start > 2000) return stop();
+    requestAnimationFrame(check);
+  };
+  requestAnimationFrame(check);
 }

@@ -1,38 +1,48 @@
 /**
  * The errata data against ERRATA.md (copied to tests/fixtures/ from shared/paper/ERRATA.md): every
- * entry is there, in the paper's order, and every deep link opens a case where the printed form
- * visibly fails.
+ * entry is there, in the paper's order, and every deep link opens a case where the difference
+ * shows. Each link's panel is built by its lesson's own code (parts.ts) from the link's params, as
+ * the lesson reads them: its label is the one the link names, the printed form fails, a broken
+ * precondition fails, and the numbers an entry quotes are the ones on screen.
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   ERRATA,
   ERRATA_COUNTS,
-  axisAngleQuat,
-  axisMatrix,
+  LESSON_PARAMS,
   deepLink,
-  def201,
-  eq3,
-  lockedR,
-  properEulerR,
-  table1,
-  taitBryanR,
-  thm211,
-  thm212,
   type EquationView,
-  type Imaginary,
+  type LessonId,
+  type LessonParts,
 } from '../../src/equations';
-import { quat, vec3 } from '../../src/math';
-import { case2View, case3View } from '../../src/lessons/rotation-proof/equations';
-import { fromParams, schema as proofSchema } from '../../src/lessons/rotation-proof/state';
-import { negativeView } from '../../src/lessons/euler-matrices/equations';
+import { PANEL_LABELS, type ErratumEntry } from '../../src/equations/errata';
+import { linkText } from '../../src/app/errata-page';
+import { parts as algebraParts } from '../../src/lessons/algebra/parts';
+import { schema as algebraSchema } from '../../src/lessons/algebra/state';
+import { parts as crossParts } from '../../src/lessons/cross-product/parts';
+import { schema as crossSchema } from '../../src/lessons/cross-product/state';
+import { parts as proofParts } from '../../src/lessons/rotation-proof/parts';
 import {
-  rotationOf,
+  fromLink,
+  fromParams as proofFromParams,
+  schema as proofSchema,
+} from '../../src/lessons/rotation-proof/state';
+import { parts as eulerParts } from '../../src/lessons/euler-matrices/parts';
+import {
+  angleNamesSchema,
   schema as eulerSchema,
-  type EulerState,
+  withAngleNames,
 } from '../../src/lessons/euler-matrices/state';
+import { parts as gimbalParts } from '../../src/lessons/gimbal/parts';
+import {
+  fromParams as gimbalFromParams,
+  schema as gimbalSchema,
+} from '../../src/lessons/gimbal/state';
+import { parts as slerpParts } from '../../src/lessons/slerp/parts';
+import { fromUrl, schema as slerpSchema } from '../../src/lessons/slerp/state';
 import { assertTex } from '../../src/ui/katex';
-import { readParams } from '../../src/ui/url-state';
+import { readParams, type Schema, type Values } from '../../src/ui/url-state';
 
 const errataMd = readFileSync(new URL('../fixtures/ERRATA.md', import.meta.url), 'utf8');
 const section = (title: string) => {
@@ -41,54 +51,64 @@ const section = (title: string) => {
   return errataMd.slice(start, end < 0 ? undefined : end);
 };
 
-const nums = (s: string) => s.split(',').map(Number);
-const deg = (s: string | undefined) => (Number(s) * Math.PI) / 180;
-const q4 = (s: string) => {
-  const [w = 0, x = 0, y = 0, z = 0] = nums(s);
-  return quat(w, x, y, z);
-};
-const v3 = (s: string) => {
-  const [x = 0, y = 0, z = 0] = nums(s);
-  return vec3(x, y, z);
+/** What a link's params open in its lesson: the params it rejected, and its panels and live values. */
+interface Opened {
+  readonly invalid: readonly string[];
+  /** Every panel the lesson's text places (parts.panels), built from the link's state. */
+  readonly views: readonly EquationView[];
+  readonly live: Readonly<Record<string, string>>;
+}
+
+/** A lesson as its index.ts reads a link: its schema, the state it makes of it, and its parts. */
+function lesson<S extends Schema, T>(
+  schema: S,
+  toState: (values: Values<S>) => T,
+  parts: LessonParts<T>,
+): { readonly keys: readonly string[]; open(params: Readonly<Record<string, string>>): Opened } {
+  return {
+    keys: Object.keys(schema),
+    open(params) {
+      const { values, invalid } = readParams(schema, new URLSearchParams(params));
+      const state = toState(values);
+      const live = Object.fromEntries(
+        Object.entries(parts.live).map(([id, value]) => [id, value(state)]),
+      );
+      return {
+        invalid: invalid.map((p) => p.key),
+        views: Object.values(parts.panels).flatMap((build) => build(state)),
+        live,
+      };
+    },
+  };
+}
+
+const LESSONS: Readonly<Record<LessonId, ReturnType<typeof lesson>>> = {
+  algebra: lesson(algebraSchema, (v) => v, algebraParts),
+  'cross-product': lesson(crossSchema, (v) => v, crossParts),
+  'rotation-proof': lesson(proofSchema, (v) => fromLink(proofFromParams(v)).state, proofParts),
+  // Its angles also go by the names the sequence shows (yaw, pitch, roll for ZYX).
+  'euler-matrices': lesson(
+    { ...eulerSchema, ...angleNamesSchema },
+    (v) => withAngleNames(v, v).state,
+    eulerParts,
+  ),
+  gimbal: lesson(gimbalSchema, gimbalFromParams, gimbalParts),
+  slerp: lesson(slerpSchema, fromUrl, slerpParts),
 };
 
-/** Builds the linked panel from the link's params, as each lesson would (params per LESSON_PARAMS). */
-function linkedView(equation: string, p: Readonly<Record<string, string>>): EquationView {
-  switch (equation) {
-    case 'def201':
-      return def201(q4(p.q ?? '1,0,0,0'));
-    case 'table1': {
-      const cell = p.cell ?? 'ki';
-      return table1({ row: cell[0] as Imaginary, col: cell[1] as Imaginary });
-    }
-    case 'thm212':
-      return thm212();
-    case 'thm211':
-      return thm211(q4(p.q ?? '1,0,0,0'), q4(p.r ?? '1,0,0,0'), q4(p.s ?? '1,0,0,0'));
-    case 'eq3':
-      return eq3(v3(p.q ?? '1,0,0'), v3(p.r ?? '0,1,0'));
-    case 's31-rz':
-      return axisMatrix('z', deg(p.theta));
-    case 's31-axis-angle':
-      return axisAngleQuat(v3(p.axis ?? '0,0,1'), deg(p.alpha));
-    case 's32-r':
-      return properEulerR(deg(p.phi), deg(p.theta2), deg(p.psi));
-    case 's41-r':
-      return taitBryanR(deg(p.alpha), deg(p.beta), deg(p.gamma));
-    case 's41-lock':
-      return lockedR(deg(p.alpha), deg(p.gamma));
-    case 'case2':
-    case 'case3': {
-      const proof = fromParams(readParams(proofSchema, new URLSearchParams(p)).values);
-      return equation === 'case2' ? case2View(proof) : case3View(proof);
-    }
-    case 's33-neg': {
-      const euler = readParams(eulerSchema, new URLSearchParams(p)).values as EulerState;
-      return negativeView(rotationOf(euler));
-    }
-    default:
-      throw new Error(`no builder mapped for ${equation}`);
-  }
+const open = (e: ErratumEntry): Opened => LESSONS[e.link.lesson].open(e.link.params);
+
+/** The panel an entry's link opens, built by its lesson's own code from the link's state. */
+function linkedView(e: ErratumEntry): EquationView {
+  const view = open(e).views.find((v) => v.id === e.link.equation);
+  if (!view) throw new Error(`${e.id}: ${e.link.lesson} has no panel ${e.link.equation}`);
+  return view;
+}
+
+/** The headings of a lesson's text (## and ###), without their `{#id}`. */
+function headings(id: LessonId): string[] {
+  const md = readFileSync(new URL(`../../src/lessons/${id}/lesson.md`, import.meta.url), 'utf8');
+  return [...md.matchAll(/^#{2,3} (.+?)(?: \{#[\w-]+\})?$/gm)].map((m) => m[1]!);
 }
 
 describe('the errata data', () => {
@@ -188,11 +208,94 @@ describe('the errata data', () => {
       'E11',
     ]);
     for (const e of printedLinks) {
-      const view = linkedView(e.link.equation!, e.link.params);
+      const view = linkedView(e);
       expect(view.erratum?.id, e.id).toBe(e.id);
       expect(view.check.status, e.id).toBe('holds');
       expect(view.erratum?.printed.check.status, e.id).toBe('fails');
       expect(view.erratum!.printed.check.residual, e.id).toBeGreaterThan(0.05);
     }
+  });
+
+  it('opens every link on params its lesson reads, each valid, from the shared vocabulary', () => {
+    for (const e of ERRATA) {
+      const keys = Object.keys(e.link.params);
+      for (const key of keys) {
+        expect(LESSONS[e.link.lesson].keys, `${e.id}: ${key}`).toContain(key);
+        expect(Object.keys(LESSON_PARAMS[e.link.lesson]), `${e.id}: ${key}`).toContain(key);
+      }
+      expect(open(e).invalid, e.id).toEqual([]);
+    }
+  });
+
+  it('names every linked panel in its link by the label the panel itself shows', () => {
+    const linked = ERRATA.filter((e) => e.link.equation);
+    expect(linked.length).toBeGreaterThan(20);
+    for (const e of linked) {
+      const label: string | undefined = PANEL_LABELS[e.link.equation!];
+      expect(label, `${e.id}: a label for ${e.link.equation}`).toBeTruthy();
+      expect(linkedView(e).label, e.id).toBe(label);
+      expect(linkText(e), e.id).toContain(`, ${label}`);
+    }
+    // Every label is used, and no link names both a panel and a section.
+    expect(new Set(linked.map((e) => e.link.equation))).toEqual(new Set(Object.keys(PANEL_LABELS)));
+    for (const e of ERRATA) expect(e.link.equation && e.link.section, e.id).toBeFalsy();
+  });
+
+  it('names the section to read where no panel shows an entry, by a heading its lesson has', () => {
+    const sections = ERRATA.filter((e) => e.link.section);
+    expect(sections.map((e) => e.id)).toEqual(['T2', 'P1', 'P6', 'M1', 'T5']);
+    for (const e of sections) {
+      expect(headings(e.link.lesson), e.id).toContain(e.link.section);
+      expect(linkText(e), e.id).toContain(`section “${e.link.section}”`);
+    }
+  });
+
+  it('opens each linked panel on a check that says what the entry says: printed and broken preconditions fail, the rest hold', () => {
+    const failing = ERRATA.filter((e) => e.link.fails);
+    // Eq 2 and Eq 4 with scalar parts, and Thm 2.2.2 with a u that is not pure.
+    expect(failing.map((e) => e.id)).toEqual(['P2', 'P3', 'P4']);
+    for (const e of ERRATA.filter((x) => x.link.equation)) {
+      const view = linkedView(e);
+      expect(e.link.printed && e.link.fails, e.id).toBeFalsy();
+      expect(view.check.status, e.id).toBe(e.link.fails ? 'fails' : 'holds');
+      if (e.link.printed) expect(view.erratum?.printed.check.status, e.id).toBe('fails');
+      if (e.link.fails) {
+        expect(e.kind, e.id).toBe('precondition');
+        expect(linkText(e), e.id).toContain('where it fails');
+      }
+    }
+  });
+
+  it('opens P2 and P3 on quaternions with scalar parts, and P4 on a u with one', () => {
+    const params = (id: string) => ERRATA.find((e) => e.id === id)!.link.params;
+    for (const id of ['P2', 'P3']) {
+      expect(Number(params(id).a1), id).not.toBe(0);
+      expect(Number(params(id).a2), id).not.toBe(0);
+    }
+    expect(params('P4')).toMatchObject({ nonpure: '1' });
+    expect(Number(params('P4').s)).not.toBe(0);
+  });
+
+  it('quotes the live numbers its linked view shows (P6: 274° against 143° for the default keys)', () => {
+    const quoting = ERRATA.filter((e) => e.link.live);
+    expect(quoting.map((e) => e.id)).toEqual(['P6']);
+    for (const e of quoting) {
+      const shown = open(e).live;
+      for (const [id, text] of Object.entries(e.link.live!)) {
+        expect(shown[id], `${e.id}: :live[${id}]`).toBe(text);
+        expect(e.why, e.id).toContain(text);
+      }
+    }
+    expect(ERRATA.find((e) => e.id === 'P6')!.why).not.toMatch(/239|147/);
+  });
+
+  it('opens T5 on the MATLAB listing at 2 iterations, and M2 on quat2eul’s answer in ZYX', () => {
+    const t5 = ERRATA.find((e) => e.id === 'T5')!.link;
+    expect(readParams(slerpSchema, new URLSearchParams(t5.params)).values.n).toBe(2);
+    const m2 = ERRATA.find((e) => e.id === 'M2')!;
+    const view = linkedView(m2);
+    // q = [1 0 1 0] normalised, and the angles (0, π/2, 0) back: the lock, said so.
+    expect(view.substituted).toContain('0.707');
+    expect(view.notes?.[0]).toMatch(/^Locked/);
   });
 });
