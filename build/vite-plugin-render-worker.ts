@@ -7,7 +7,7 @@
  * imports the very chunks the page does, and the browser fetches each once.
  */
 import { fileURLToPath } from 'node:url';
-import type { Plugin, ResolvedConfig } from 'vite';
+import { normalizePath, type Plugin, type ResolvedConfig } from 'vite';
 
 const ID = 'virtual:render-worker';
 const RESOLVED = '\0virtual:render-worker';
@@ -27,7 +27,8 @@ export function renderWorker(): Plugin {
       if (id !== RESOLVED) return null;
       if (config.command === 'serve') {
         // The dev server serves the module itself, its imports resolved as the page's are.
-        return `export default new URL(${JSON.stringify('/@fs' + SOURCE)}, import.meta.url).href;`;
+        const path = `/@fs/${normalizePath(SOURCE).replace(/^\//, '')}`;
+        return `export default new URL(${JSON.stringify(path)}, import.meta.url).href;`;
       }
       const ref = this.emitFile({ type: 'chunk', id: SOURCE, name: 'render-worker' });
       return `export default import.meta.ROLLUP_FILE_URL_${ref};`;

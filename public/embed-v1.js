@@ -11,6 +11,10 @@
   var script = document.currentScript;
   if (!script || !script.src) return;
   var origin = new URL(script.src, location.href).origin;
+  // One listener per origin, however many snippets the page pasted.
+  var seen = (window.__quaternionLabEmbedV1 = window.__quaternionLabEmbedV1 || {});
+  if (seen[origin]) return;
+  seen[origin] = true;
   window.addEventListener('message', function (event) {
     if (event.origin !== origin) return;
     var data = event.data;

@@ -335,7 +335,16 @@ function reportHeight(article: HTMLElement, lesson: string): { now(): void; stop
   };
   const sizes = new ResizeObserver(() => report());
   sizes.observe(article);
-  return { now: () => report(true), stop: () => sizes.disconnect() };
+  // A new width with the same height still answers: the Embed panel's preview waits for it.
+  const resized = (): void => report(true);
+  window.addEventListener('resize', resized);
+  return {
+    now: () => report(true),
+    stop: () => {
+      sizes.disconnect();
+      window.removeEventListener('resize', resized);
+    },
+  };
 }
 
 /** The widths the Embed panel offers, CSS px (null: the course page's column). */
@@ -491,8 +500,9 @@ function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
     panel.hidden = !open;
     if (!open) {
       window.removeEventListener('message', onMessage);
-      // The preview is a whole lesson with its own 3D view: it goes when the panel closes.
-      preview.removeAttribute('src');
+      // The preview is a whole lesson with its own 3D view: it goes when the panel closes (and a
+      // reopened panel then loads it afresh, rather than only moving its fragment).
+      preview.src = 'about:blank';
       return;
     }
     window.addEventListener('message', onMessage);

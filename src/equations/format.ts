@@ -115,22 +115,21 @@ export function term(
 }
 
 /**
- * The noise level for the parts of one object (a quaternion, a vector, a matrix): relative to its
- * largest part, so that 2.00 × 10⁻¹⁴, the true q q* of q = 10⁻⁷(1 + i), is shown, while the 6e-17
- * beside a 1 in a rotation matrix still prints 0.
+ * The noise level for the parts of one object (a quaternion, a vector, a matrix) whose true size
+ * is `scale`: below ZERO_BELOW × scale a part prints 0. The default scale is 1, the size of most
+ * panel values, so a product that is 0 in real arithmetic prints 0 and not its 1e-17 of noise. A
+ * caller that knows an object is tiny says so: q q* for q = 10⁻⁷(1 + i) is 2.00 × 10⁻¹⁴, a value.
  */
-function zeroFor(values: readonly number[]): number {
-  let scale = 0;
-  for (const v of values) if (Number.isFinite(v)) scale = Math.max(scale, Math.abs(v));
-  return ZERO_BELOW * scale;
+function zeroFor(scale: number | undefined): number {
+  return scale === undefined || !(scale > 0) ? ZERO_BELOW : ZERO_BELOW * scale;
 }
 
 /** The three quaternion units as the paper typesets them (bold). */
 export const UNITS = ['\\mathbf{i}', '\\mathbf{j}', '\\mathbf{k}'] as const;
 
 /** A quaternion in the paper's Cartesian form `a + b\mathbf{i} + c\mathbf{j} + d\mathbf{k}`. */
-export function quatTex(q: Quat, digits = DEFAULT_DIGITS): string {
-  const zero = zeroFor([q.w, q.x, q.y, q.z]);
+export function quatTex(q: Quat, digits = DEFAULT_DIGITS, scale?: number): string {
+  const zero = zeroFor(scale);
   return (
     term(q.w, '', true, digits, zero) +
     term(q.x, UNITS[0], false, digits, zero) +
@@ -140,8 +139,8 @@ export function quatTex(q: Quat, digits = DEFAULT_DIGITS): string {
 }
 
 /** A pure quaternion `x\mathbf{i} + y\mathbf{j} + z\mathbf{k}` (the paper's point in 3D). */
-export function pureTex(v: Vec3, digits = DEFAULT_DIGITS): string {
-  const zero = zeroFor([v.x, v.y, v.z]);
+export function pureTex(v: Vec3, digits = DEFAULT_DIGITS, scale?: number): string {
+  const zero = zeroFor(scale);
   return (
     term(v.x, UNITS[0], true, digits, zero) +
     term(v.y, UNITS[1], false, digits, zero) +
@@ -155,15 +154,15 @@ export function quatParen(q: Quat, digits = DEFAULT_DIGITS): string {
 }
 
 /** A column vector as a `bmatrix`. */
-export function vecTex(v: Vec3, digits = DEFAULT_DIGITS): string {
-  const zero = zeroFor([v.x, v.y, v.z]);
+export function vecTex(v: Vec3, digits = DEFAULT_DIGITS, scale?: number): string {
+  const zero = zeroFor(scale);
   return `\\begin{bmatrix} ${num(v.x, digits, zero)} \\\\ ${num(v.y, digits, zero)} \\\\ ${num(v.z, digits, zero)} \\end{bmatrix}`;
 }
 
 /** A 3×3 row-major matrix as a `bmatrix`. */
 export function matTex(m: Mat3 | readonly number[], digits = DEFAULT_DIGITS): string {
   const rows: string[] = [];
-  const zero = zeroFor(Array.from({ length: 9 }, (_, i) => m[i] ?? 0));
+  const zero = zeroFor(undefined);
   for (let r = 0; r < 3; r++) {
     const cells: string[] = [];
     for (let c = 0; c < 3; c++) cells.push(num(m[3 * r + c] ?? Number.NaN, digits, zero));

@@ -1098,13 +1098,17 @@ function holdInView(element: HTMLElement): void {
     for (const type of events) window.removeEventListener(type, stop, true);
   };
   for (const type of events) window.addEventListener(type, stop, { capture: true, passive: true });
+  let expected = window.scrollY;
   const check = (): void => {
     if (stopped || !element.isConnected) return stop();
+    // The reader scrolled (a scrollbar drag sends no key, wheel or touch): leave the page to them.
+    if (Math.abs(window.scrollY - expected) > 1) return stop();
     const drift = element.getBoundingClientRect().top - landed;
     if (Math.abs(drift) > 0.5) {
       window.scrollBy(0, drift);
       still = 0;
     } else still += 1;
+    expected = window.scrollY;
     if (still > 20 || performance.now() - start > 2000) return stop();
     requestAnimationFrame(check);
   };

@@ -290,8 +290,10 @@ test('the Reset view button brings the camera back after the view is turned', as
       .toBe(true);
   } catch (error) {
     // It has failed about once in five CI runs and never when run alone: keep the pictures.
+    // Written to the results folder, which the list reporter (unlike an attachment) keeps.
+    const { writeFileSync } = await import('node:fs');
     for (const [name, body] of Object.entries({ start, turned, restored }))
-      await testInfo.attach(`${name}.png`, { body, contentType: 'image/png' });
+      writeFileSync(testInfo.outputPath(`${name}.png`), body);
     throw error;
   }
 });

@@ -97,14 +97,16 @@ describe('signed terms', () => {
     );
   });
 
-  it('show a tiny true value in scientific form, and noise beside a large part as 0', () => {
-    // q q* for q = 1e-7 (1 + i) is 2e-14 exactly: a value, not rounding noise.
-    expect(quatTex({ w: 2e-14, x: 0, y: 0, z: 0 })).toBe(
+  it('show a tiny value in scientific form when told its size, and float noise as 0', () => {
+    // q q* for q = 1e-7 (1 + i) is 2e-14 exactly: a value, not rounding noise, at that scale.
+    expect(quatTex({ w: 2e-14, x: 0, y: 0, z: 0 }, 3, 2e-14)).toBe(
       '2.00 \\times 10^{-14} + 0\\mathbf{i} + 0\\mathbf{j} + 0\\mathbf{k}',
     );
-    expect(quatTex({ w: 1, x: 6e-17, y: 0, z: -3e-13 })).toBe(
-      '1.00 + 0\\mathbf{i} + 0\\mathbf{j} + 0\\mathbf{k}',
+    // Without a size, values are of order 1: a commutator that is 0 in real arithmetic prints 0.
+    expect(quatTex({ w: 0, x: 2.78e-17, y: 0, z: -5.55e-17 })).toBe(
+      '0 + 0\\mathbf{i} + 0\\mathbf{j} + 0\\mathbf{k}',
     );
+    expect(pureTex({ x: 2.78e-17, y: 0, z: 0 })).toBe('0\\mathbf{i} + 0\\mathbf{j} + 0\\mathbf{k}');
     expect(matTex([1, 6e-17, 0, 0, 1, 0, 0, 0, 1])).not.toContain('10^');
   });
 

@@ -123,7 +123,7 @@ export function conjugateView(s: AlgebraState): EquationView {
     Math.max(1, nq * nq),
   );
   const symbolic = T`\begin{aligned} \mathbf{q}^* &= S\mathbf{q} - V\mathbf{q} = a - b\mathbf{i} - c\mathbf{j} - d\mathbf{k}, \qquad |\mathbf{q}| = \sqrt{a^2 + b^2 + c^2 + d^2} \\ \mathbf{q}\mathbf{q}^* &= |\mathbf{q}|^2, \qquad |\mathbf{q}\mathbf{r}| = |\mathbf{q}||\mathbf{r}|, \qquad \mathbf{q}^{-1} = \mathbf{q}^* / |\mathbf{q}|^2 \ (\mathbf{q} \neq 0) \end{aligned}`;
-  const common = T`\mathbf{q}^* &= ${quatTex(qc)} \\ |\mathbf{q}| &= ${num(nq)}, \quad \mathbf{q}\mathbf{q}^* = ${quatTex(qqc)} \\ |\mathbf{q}\mathbf{r}| &= ${num(nqr)}, \quad |\mathbf{q}||\mathbf{r}| = ${num(nq)} \cdot ${num(nr)} = ${num(nq * nr)}`;
+  const common = T`\mathbf{q}^* &= ${quatTex(qc)} \\ |\mathbf{q}| &= ${num(nq)}, \quad \mathbf{q}\mathbf{q}^* = ${quatTex(qqc, undefined, nq * nq)} \\ |\mathbf{q}\mathbf{r}| &= ${num(nqr)}, \quad |\mathbf{q}||\mathbf{r}| = ${num(nq)} \cdot ${num(nr)} = ${num(nq * nr)}`;
   if (nq === 0) {
     return {
       id: 'conjugate',

@@ -148,13 +148,12 @@ export function quaternionPanel(
     const same = [ra!, rb!, rg!].every(
       (r, i) => Math.abs(wrapDegrees((r - angles[i]!) / DEG)) < 1e-6,
     );
-    // Which combination survives: found by turning the outer ring one way and the inner the
-    // other and seeing whether q stays (their sum is then fixed), as followAngles does.
+    // Which combination survives: turn the outer ring one way and the inner ring the same way or
+    // the other, and see which leaves q nearer where it was (near lock, neither leaves it exactly).
+    const here = fromEuler(angles, order);
     const sum =
-      rotationDistance(
-        fromEuler([angles[0] + 0.1, angles[1], angles[2] - 0.1], order),
-        fromEuler(angles, order),
-      ) < 1e-6;
+      rotationDistance(fromEuler([angles[0] + 0.1, angles[1], angles[2] - 0.1], order), here) <
+      rotationDistance(fromEuler([angles[0] + 0.1, angles[1], angles[2] + 0.1], order), here);
     const combined = sum ? angles[0] + angles[2] : angles[0] - angles[2];
     notes.push(
       `Locked (within ${LOCKED_BELOW}° of ${n2} = ±90°): q is an ordinary unit quaternion, but the angles that come back are (${deg(ra!)}, ${deg(rb!)}, ${deg(rg!)})${same ? `, and the least change of q would swing ${n1} and ${n3} far from them` : ', not the ones you set'}. Only ${n1} ${sum ? '+' : '−'} ${n3} = ${deg(combined)} is well defined; the split is arbitrary.`,

@@ -137,20 +137,27 @@ export function createProofControls(
   // Every sentence the note can say, stacked in one grid cell with only the current one shown: the
   // box is as tall as the longest, so a new case does not move the walk and the text below it
   // (which then all had to be painted again).
+  // The sentences on screen are hidden from assistive technology; a screen reader hears the one
+  // live sentence, written as it changes (a visibility flip is not reliably announced).
   const note = document.createElement('p');
   note.className = 'rp-note';
-  note.setAttribute('role', 'status');
+  const spoken = document.createElement('span');
+  spoken.className = 'control-sr';
+  spoken.setAttribute('role', 'status');
   const noteLines = new Map(
     Object.values(CASE_NOTES).map((text) => {
       const line = document.createElement('span');
       line.className = 'rp-note-line';
+      line.setAttribute('aria-hidden', 'true');
       line.textContent = text;
       note.append(line);
       return [text as string, line] as const;
     }),
   );
+  note.append(spoken);
   let shownNote: HTMLElement | null = null;
   const showNote = (text: string): void => {
+    setText(spoken, text);
     const line = noteLines.get(text);
     if (!line || line === shownNote) return;
     shownNote?.classList.remove('is-current');

@@ -66,7 +66,10 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       controls.setPlaying(playing);
       if (playing) return;
       // Stop on a step of the t slider, so that the slider, the numbers and the link agree.
-      state = { ...state, t: Math.round(state.t / T_STEP) * T_STEP };
+      // n / 1000 as the nearest double, not n × 0.001 (0.35000000000000003), which the link would
+      // then carry in full.
+      const perUnit = Math.round(1 / T_STEP);
+      state = { ...state, t: Math.round(state.t * perUnit) / perUnit };
       controls.setT(state.t);
       renderT();
       stage.requestRender();

@@ -223,6 +223,15 @@ describe('the aircraft order, ZYX', () => {
     expect(locked.notes?.[0]).toMatch(/ψ [+−] φ/);
   });
 
+  it('names the combination that survives within the lock margin too, not only at exact lock', () => {
+    // β = 89.7° is locked by the lesson's 0.5° margin: there, as at 90°, only α + γ counts.
+    expect(quaternionPanel({ alpha: 20, beta: 89.7, gamma: 30 }).notes?.[0]).toMatch(/α \+ γ/);
+    expect(quaternionPanel({ alpha: 20, beta: -89.7, gamma: 30 }).notes?.[0]).toMatch(/α − γ/);
+    const zyxPlus = quaternionPanel(zyx(40, 89.8, 20)).notes?.[0];
+    const zyxExact = quaternionPanel(zyx(40, 90, 20)).notes?.[0];
+    expect(zyxPlus?.match(/ψ [+−] φ/)?.[0]).toBe(zyxExact?.match(/ψ [+−] φ/)?.[0]);
+  });
+
   it('rolls the inner ring, not the outer one, in the barrel roll', () => {
     const barrel = PRESETS.find((p) => p.id === 'barrel')!;
     const mid = presetAt(zyx(0, 0, 0), barrel, 0.5);
