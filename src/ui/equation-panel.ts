@@ -1084,8 +1084,8 @@ export function mountEquationPanels<S>(
  * Keeps a panel just scrolled to where it landed while the prose above it is first laid out. That
  * prose is skipped until near the view (content-visibility: auto, app/styles.css), so the scroll
  * was computed with its estimated heights; as it renders at its real ones the panel moves, and its
- * head could end above the top of the screen. Stops at the reader's first scroll, key or touch,
- * once the panel has stayed put for a while, or after two seconds.
+ * head could end above the top of the screen. Stops at the reader's first wheel, key, touch or
+ * press, once the panel has stayed put for half a second, or after four seconds.
  */
 function holdInView(element: HTMLElement): void {
   const landed = element.getBoundingClientRect().top;
@@ -1098,18 +1098,17 @@ function holdInView(element: HTMLElement): void {
     for (const type of events) window.removeEventListener(type, stop, true);
   };
   for (const type of events) window.addEventListener(type, stop, { capture: true, passive: true });
-  let expected = window.scrollY;
   const check = (): void => {
     if (stopped || !element.isConnected) return stop();
-    // The reader scrolled (a scrollbar drag sends no key, wheel or touch): leave the page to them.
-    if (Math.abs(window.scrollY - expected) > 1) return stop();
+    // (The page's own scroll position is no sign of the reader: the browser's scroll anchoring
+    // moves it too as the prose above settles. Their wheel, key, touch or press is.)
     const drift = element.getBoundingClientRect().top - landed;
     if (Math.abs(drift) > 0.5) {
       window.scrollBy(0, drift);
       still = 0;
     } else still += 1;
-    expected = window.scrollY;
-    if (still > 20 || performance.now() - start > 2000) return stop();
+    // Prose can settle late on a busy machine: hold for 4 s, or for half a second without a move.
+    if (still > 30 || performance.now() - start > 4000) return stop();
     requestAnimationFrame(check);
   };
   requestAnimationFrame(check);
