@@ -119,6 +119,43 @@ async function pixelStats(
   }, png.toString('base64'));
 }
 
+/**
+ * How two screenshots of the same size differ: the pixels that differ at all, and the largest
+ * difference of any channel (0 to 255). Decoded in the page, as {@link pixelStats} is.
+ */
+export async function pixelDifference(
+  page: Page,
+  a: Buffer,
+  b: Buffer,
+): Promise<{ differing: number; worst: number; pixels: number }> {
+  return page.evaluate(
+    async ([first, second]) => {
+      const read = async (base64: string): Promise<Uint8ClampedArray> => {
+        const image = new Image();
+        image.src = `data:image/png;base64,${base64}`;
+        await image.decode();
+        const canvas = document.createElement('canvas');
+        canvas.width = image.width;
+        canvas.height = image.height;
+        const ctx = canvas.getContext('2d')!;
+        ctx.drawImage(image, 0, 0);
+        return ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+      };
+      const [x, y] = [await read(first!), await read(second!)];
+      let differing = 0;
+      let worst = 0;
+      for (let i = 0; i < x.length; i += 4) {
+        let d = 0;
+        for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs((x[i + c] ?? 0) - (y[i + c] ?? 0)));
+        if (d > 0) differing += 1;
+        worst = Math.max(worst, d);
+      }
+      return { differing, worst, pixels: x.length / 4 };
+    },
+    [a.toString('base64'), b.toString('base64')],
+  );
+}
+
 /** The number of distinct colours (up to 65) in a screenshot of `selector`. */
 export async function distinctColours(page: Page, selector: string): Promise<number> {
   return (await pixelStats(page, await page.locator(selector).first().screenshot())).colours;

@@ -1,5 +1,13 @@
 /** The stage: render on demand, context loss, the pixel-ratio cap and the no-WebGL fallback. */
-import { distinctColours, expect, LESSONS, openLesson, saturatedPixels, test } from './fixtures';
+import {
+  distinctColours,
+  expect,
+  LESSONS,
+  openLesson,
+  pixelDifference,
+  saturatedPixels,
+  test,
+} from './fixtures';
 
 const frames = async (page: import('@playwright/test').Page): Promise<number> =>
   Number(await page.locator('.lesson-figure .stage').getAttribute('data-frames'));
@@ -275,25 +283,37 @@ test('the Reset view button brings the camera back after the view is turned', as
   // Frames arrive from the render worker a little after the page's own: wait for them.
   await expect.poll(async () => (await page.screenshot({ clip })).equals(start)).toBe(false);
   const turned = await page.screenshot({ clip });
+  // The turn moved the scene: a large part of the picture changed.
+  const moved = await pixelDifference(page, start, turned);
+  expect(moved.differing).toBeGreaterThan(moved.pixels * 0.01);
   await page.getByRole('button', { name: 'Reset view' }).click();
   await page.mouse.move(0, 0);
+  // Back where it started. Not bit for bit: when this failed in CI (3 runs of 7), one pixel of
+  // 177,660 came back
+  // one level off in two channels (248,250,251 for 249,250,252), a software rasterizer's rounding
+  // that nothing on screen shows (why it varies is not known: Reset runs the same arithmetic as
+  // the first view). What must hold is that nothing visibly differs: no channel off by more than
+  // 2, on at most 0.1% of the pixels. A Reset that did nothing leaves the turned view, which
+  // differs on more than 1%.
   let restored = turned;
+  let left = moved;
   try {
     await expect
       .poll(
         async () => {
           restored = await page.screenshot({ clip });
-          return restored.equals(start);
+          left = await pixelDifference(page, start, restored);
+          return left.worst <= 2 && left.differing <= left.pixels * 0.001;
         },
         { timeout: 15_000 },
       )
       .toBe(true);
   } catch (error) {
-    // It has failed about once in five CI runs and never when run alone: keep the pictures.
     // Written to the results folder, which the list reporter (unlike an attachment) keeps.
     const { writeFileSync } = await import('node:fs');
     for (const [name, body] of Object.entries({ start, turned, restored }))
       writeFileSync(testInfo.outputPath(`${name}.png`), body);
+    console.log(`Reset view: ${left.differing} pixels still differ, by up to ${left.worst}`);
     throw error;
   }
 });
