@@ -289,12 +289,11 @@ test('the Reset view button brings the camera back after the view is turned', as
   await page.getByRole('button', { name: 'Reset view' }).click();
   await page.mouse.move(0, 0);
   // Back where it started. Not bit for bit: when this failed in CI (3 runs of 7), one pixel of
-  // 177,660 came back
-  // one level off in two channels (248,250,251 for 249,250,252), a software rasterizer's rounding
-  // that nothing on screen shows (why it varies is not known: Reset runs the same arithmetic as
-  // the first view). What must hold is that nothing visibly differs: no channel off by more than
-  // 2, on at most 0.1% of the pixels. A Reset that did nothing leaves the turned view, which
-  // differs on more than 1%.
+  // 177,660 came back one level off in two channels (248,250,251 for 249,250,252), a software
+  // rasterizer's rounding that nothing on screen shows (why it varies is not known: Reset runs
+  // the same arithmetic as the first view). What must hold is that nothing visibly differs: no
+  // channel off by more than 2, on at most 0.1% of the pixels. A Reset that did nothing leaves
+  // the turned view, which differs on more than 1%.
   let restored = turned;
   let left = moved;
   try {
