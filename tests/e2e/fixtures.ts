@@ -86,50 +86,24 @@ export async function seriousA11yViolations(page: Page): Promise<string[]> {
 }
 
 /**
- * What a PNG holds, decoded in the page itself (so no PNG library is needed): its distinct
- * colours (counted up to 65; a blank canvas has one) and its strongly coloured pixels (max − min
- * channel over 60: the scenes' axes and objects are, the figure's background, its grey buttons
- * and a blank canvas are not).
+ * PNGs decoded in the page itself (so no PNG library is needed), then summed up there: with one
+ * image, its distinct colours (counted up to 65; a blank canvas has one) and its strongly coloured
+ * pixels (max − min channel over 60: the scenes' axes and objects are, the figure's background,
+ * its grey buttons and a blank canvas are not); with two of the same size, the pixels that differ
+ * at all and the largest difference of any channel (0 to 255).
  */
-async function pixelStats(
+async function inPage(
   page: Page,
-  png: Buffer,
-): Promise<{ colours: number; saturated: number }> {
-  return page.evaluate(async (base64) => {
-    const image = new Image();
-    image.src = `data:image/png;base64,${base64}`;
-    await image.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const ctx = canvas.getContext('2d');
-    if (!ctx) throw new Error('no 2D context');
-    ctx.drawImage(image, 0, 0);
-    const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
-    const colours = new Set<number>();
-    let saturated = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const r = data[i] ?? 0;
-      const g = data[i + 1] ?? 0;
-      const b = data[i + 2] ?? 0;
-      if (colours.size <= 64) colours.add((r << 16) | (g << 8) | b);
-      if (Math.max(r, g, b) - Math.min(r, g, b) > 60) saturated += 1;
-    }
-    return { colours: colours.size, saturated };
-  }, png.toString('base64'));
-}
-
-/**
- * How two screenshots of the same size differ: the pixels that differ at all, and the largest
- * difference of any channel (0 to 255). Decoded in the page, as {@link pixelStats} is.
- */
-export async function pixelDifference(
-  page: Page,
-  a: Buffer,
-  b: Buffer,
-): Promise<{ differing: number; worst: number; pixels: number }> {
+  pngs: readonly Buffer[],
+): Promise<{
+  colours: number;
+  saturated: number;
+  differing: number;
+  worst: number;
+  pixels: number;
+}> {
   return page.evaluate(
-    async ([first, second]) => {
+    async (images) => {
       const read = async (base64: string): Promise<Uint8ClampedArray> => {
         const image = new Image();
         image.src = `data:image/png;base64,${base64}`;
@@ -137,33 +111,52 @@ export async function pixelDifference(
         const canvas = document.createElement('canvas');
         canvas.width = image.width;
         canvas.height = image.height;
-        const ctx = canvas.getContext('2d')!;
+        const ctx = canvas.getContext('2d');
+        if (!ctx) throw new Error('no 2D context');
         ctx.drawImage(image, 0, 0);
         return ctx.getImageData(0, 0, canvas.width, canvas.height).data;
       };
-      const [x, y] = [await read(first!), await read(second!)];
+      const [x, y] = await Promise.all(images.map(read));
+      const colours = new Set<number>();
+      let saturated = 0;
       let differing = 0;
       let worst = 0;
-      for (let i = 0; i < x.length; i += 4) {
+      for (let i = 0; i < x!.length; i += 4) {
+        const r = x![i] ?? 0;
+        const g = x![i + 1] ?? 0;
+        const b = x![i + 2] ?? 0;
+        if (colours.size <= 64) colours.add((r << 16) | (g << 8) | b);
+        if (Math.max(r, g, b) - Math.min(r, g, b) > 60) saturated += 1;
+        if (!y) continue;
         let d = 0;
-        for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs((x[i + c] ?? 0) - (y[i + c] ?? 0)));
+        for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs((x![i + c] ?? 0) - (y[i + c] ?? 0)));
         if (d > 0) differing += 1;
         worst = Math.max(worst, d);
       }
-      return { differing, worst, pixels: x.length / 4 };
+      return { colours: colours.size, saturated, differing, worst, pixels: x!.length / 4 };
     },
-    [a.toString('base64'), b.toString('base64')],
+    pngs.map((png) => png.toString('base64')),
   );
+}
+
+/** How two screenshots of the same size differ (see {@link inPage}). */
+export async function pixelDifference(
+  page: Page,
+  a: Buffer,
+  b: Buffer,
+): Promise<{ differing: number; worst: number; pixels: number }> {
+  const { differing, worst, pixels } = await inPage(page, [a, b]);
+  return { differing, worst, pixels };
 }
 
 /** The number of distinct colours (up to 65) in a screenshot of `selector`. */
 export async function distinctColours(page: Page, selector: string): Promise<number> {
-  return (await pixelStats(page, await page.locator(selector).first().screenshot())).colours;
+  return (await inPage(page, [await page.locator(selector).first().screenshot()])).colours;
 }
 
-/** The number of strongly coloured pixels in a PNG (see {@link pixelStats}). */
+/** The number of strongly coloured pixels in a PNG (see {@link inPage}). */
 export async function saturatedPixels(page: Page, png: Buffer): Promise<number> {
-  return (await pixelStats(page, png)).saturated;
+  return (await inPage(page, [png])).saturated;
 }
 
 /** True when the document is wider than the viewport (horizontal scrolling). */

@@ -131,6 +131,14 @@ export function createGimbalScene(stage: Stage): GimbalScene {
   };
 
   const s = Math.SQRT1_2;
+  /** A ring's name on the ring, halfway between the two axes its plane holds. */
+  const ringLabel = (text: string, which: 'middle' | 'inner', a: Axis, b: Axis) => {
+    const [p, q] = [vec(a, RADII[which] * s), vec(b, RADII[which] * s)];
+    return createLabel(text, [p[0] + q[0], p[1] + q[1], p[2] + q[2]], {
+      color: RING_COLORS[which],
+      className: 'ring-label',
+    });
+  };
   const rig = (convention: Convention): Rig => {
     const [a1, a2, a3] = convention.axes;
     const [n1, n2, n3] = convention.names;
@@ -169,14 +177,7 @@ export function createGimbalScene(stage: Stage): GimbalScene {
     middle.name = `middle ring (${convention.params[1]}, ${a2})`;
     middle.add(ring(torus.middle, ringMaterials.middle, a2, a3));
     axle(middle, a3, RADII.inner, RADII.middle, ringMaterials.middle);
-    const m2 = vec(a2, RADII.middle * s);
-    const m3 = vec(a3, RADII.middle * s);
-    middle.add(
-      createLabel(n2, [m2[0] + m3[0], m2[1] + m3[1], m2[2] + m3[2]], {
-        color: RING_COLORS.middle,
-        className: 'ring-label',
-      }),
-    );
+    middle.add(ringLabel(n2, 'middle', a2, a3));
     outer.add(middle);
 
     // Inner ring: turns about the twice-turned a3; its plane holds a3 and a1; it carries the
@@ -184,14 +185,7 @@ export function createGimbalScene(stage: Stage): GimbalScene {
     const inner = new THREE.Group();
     inner.name = `inner ring (${convention.params[2]}, ${a3})`;
     inner.add(ring(torus.inner, ringMaterials.inner, a3, a1));
-    const i1 = vec(a1, RADII.inner * s);
-    const i3 = vec(a3, RADII.inner * s);
-    inner.add(
-      createLabel(n3, [i1[0] + i3[0], i1[1] + i3[1], i1[2] + i3[2]], {
-        color: RING_COLORS.inner,
-        className: 'ring-label',
-      }),
-    );
+    inner.add(ringLabel(n3, 'inner', a1, a3));
     middle.add(inner);
 
     const model = new THREE.Group();
