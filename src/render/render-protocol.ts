@@ -11,8 +11,26 @@ export const CONTEXT_ATTRIBUTES: WebGLContextAttributes = {
   powerPreference: 'default',
 };
 
+/**
+ * Whether WebGL2 runs on the CPU here (SwiftShader, llvmpipe: headless Chromium, machines without
+ * a GPU driver), asked of a throwaway context that is released at once; null without WebGL2.
+ * A software renderer shades every sample on the CPU: 4× MSAA there costs more than a whole
+ * frame's drawing, so it gets aliased edges and 60 fps instead.
+ */
+export function softwareWebGL(
+  probe: WebGL2RenderingContext | OffscreenRenderingContext | RenderingContext | null,
+): boolean | null {
+  if (!probe || !('getParameter' in probe) || !('getExtension' in probe)) return null;
+  const gl = probe as WebGL2RenderingContext;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+}
+
 export type ToRenderWorker =
-  | { readonly type: 'start'; readonly canvas: OffscreenCanvas; readonly antialias: boolean }
+  /** The worker asks its own throwaway context whether to antialias (see `softwareWebGL`). */
+  | { readonly type: 'start'; readonly canvas: OffscreenCanvas }
   | {
       readonly type: 'frame';
       readonly frame: MirrorFrame;

@@ -4,7 +4,12 @@
  */
 import * as THREE from 'three';
 import { createMirrorReader } from './mirror';
-import { CONTEXT_ATTRIBUTES, type FromRenderWorker, type ToRenderWorker } from './render-protocol';
+import {
+  CONTEXT_ATTRIBUTES,
+  softwareWebGL,
+  type FromRenderWorker,
+  type ToRenderWorker,
+} from './render-protocol';
 
 interface WorkerScope {
   postMessage(message: FromRenderWorker): void;
@@ -25,7 +30,11 @@ const mirror = createMirrorReader();
 
 function start(message: Extract<ToRenderWorker, { type: 'start' }>): void {
   canvas = message.canvas;
-  const gl = canvas.getContext('webgl2', { ...CONTEXT_ATTRIBUTES, antialias: message.antialias });
+  // Asked here, not on the page: creating a context to ask costs the asking thread tens of ms.
+  const software = softwareWebGL(new OffscreenCanvas(1, 1).getContext('webgl2'));
+  const antialias = software === false;
+  const gl =
+    software === null ? null : canvas.getContext('webgl2', { ...CONTEXT_ATTRIBUTES, antialias });
   if (!gl) {
     scope.postMessage({ type: 'failed' });
     return;
@@ -38,7 +47,7 @@ function start(message: Extract<ToRenderWorker, { type: 'start' }>): void {
     lost = false;
     scope.postMessage({ type: 'restored' });
   });
-  renderer = new THREE.WebGLRenderer({ canvas, context: gl, antialias: message.antialias });
+  renderer = new THREE.WebGLRenderer({ canvas, context: gl, antialias });
   renderer.outputColorSpace = THREE.SRGBColorSpace;
 }
 

@@ -17,7 +17,7 @@ import { createLabelLayer, type LabelLayer } from './label-layer';
 import { createMirrorWriter, type MirrorFrame } from './mirror';
 import renderWorkerUrl from 'virtual:render-worker';
 import type { Painter, PainterEvents } from './local-painter';
-import { type FromRenderWorker, type ToRenderWorker } from './render-protocol';
+import { softwareWebGL, type FromRenderWorker, type ToRenderWorker } from './render-protocol';
 
 export interface StageOptions {
   /** Camera start position, world units (the lesson's point must be visible from here). */
@@ -71,31 +71,21 @@ const BACKGROUND = { light: '#eef1f5', dark: '#1d222b' };
 
 export const NO_WEBGL_MESSAGE = 'This 3D view needs WebGL. The equations and controls still work.';
 
-interface WebGLSupport {
-  readonly available: boolean;
-  /** WebGL runs on the CPU (SwiftShader, llvmpipe: headless Chromium, machines without a GPU driver). */
-  readonly software: boolean;
-}
-let support: WebGLSupport | undefined;
-
-/** Asked once per page, with a throwaway context that is released at once. */
-function probeWebGL(): WebGLSupport {
+/**
+ * Whether this page's thread has WebGL2, and whether it runs on the CPU: asked once, only when the
+ * stage draws here (the render worker asks its own), since creating a context to ask costs the
+ * page tens of ms at load.
+ */
+let support: { readonly available: boolean; readonly software: boolean } | undefined;
+function probeWebGL(): { readonly available: boolean; readonly software: boolean } {
   if (support) return support;
-  support = { available: false, software: false };
+  let software: boolean | null = null;
   try {
-    const probe = document.createElement('canvas').getContext('webgl2');
-    if (probe) {
-      const info = probe.getExtension('WEBGL_debug_renderer_info');
-      const name = String(probe.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : probe.RENDERER));
-      support = {
-        available: true,
-        software: /swiftshader|llvmpipe|softpipe|software/i.test(name),
-      };
-      probe.getExtension('WEBGL_lose_context')?.loseContext();
-    }
+    software = softwareWebGL(document.createElement('canvas').getContext('webgl2'));
   } catch {
     // No WebGL at all: the stage shows its fallback message.
   }
+  support = { available: software !== null, software: software === true };
   return support;
 }
 
@@ -159,7 +149,7 @@ let spare: { worker: Worker; error: string | null } | null = null;
  * lesson's own code does, and the figure's first frame comes sooner.
  */
 export function prewarmRenderWorker(): void {
-  if (spare || !canUseWorker() || !probeWebGL().available) return;
+  if (spare || !canUseWorker()) return;
   const started = { worker: startRenderWorker(), error: null as string | null };
   // Kept for the stage that takes this worker: it draws on the page instead.
   started.worker.addEventListener('error', (event) => {
@@ -195,7 +185,6 @@ function sameFrame(
  */
 function createWorkerPainter(
   canvas: HTMLCanvasElement,
-  antialias: boolean,
   scene: THREE.Scene,
   camera: THREE.Camera,
   events: PainterEvents,
@@ -283,7 +272,7 @@ function createWorkerPainter(
   worker.addEventListener('error', (event) => {
     if (!disposed) events.failed(event.message || 'the render worker script failed to load');
   });
-  send({ type: 'start', canvas: offscreen, antialias }, [offscreen]);
+  send({ type: 'start', canvas: offscreen }, [offscreen]);
 
   return {
     local: false,
@@ -369,14 +358,10 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
     // A label's anchor or layers can change with nothing in the canvas changing.
     unchanged: () => labels?.render(scene, camera),
   };
-  const webgl = probeWebGL();
-  // A software renderer shades every sample on the CPU: 4× MSAA there costs more than a whole
-  // frame's drawing, so it gets aliased edges and 60 fps instead.
-  const antialias = !webgl.software;
   let painter: Painter | null = null;
-  if (webgl.available && canUseWorker()) {
+  if (canUseWorker()) {
     try {
-      painter = createWorkerPainter(canvas, antialias, scene, camera, events);
+      painter = createWorkerPainter(canvas, scene, camera, events);
     } catch (error) {
       console.warn(
         `The 3D view draws on the page: its render worker did not start (${String(error)}).`,
@@ -384,8 +369,11 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
       canvas = document.createElement('canvas');
     }
   }
-  const local = (): Painter =>
-    createDeferredLocalPainter(canvas, antialias, scene, camera, events, {
+  /** A painter on this thread, or null (and the fallback message) without WebGL2 here. */
+  const local = (): Painter | null => {
+    const webgl = probeWebGL();
+    if (!webgl.available) return null;
+    return createDeferredLocalPainter(canvas, !webgl.software, scene, camera, events, {
       loaded: () => {
         resize();
         requestRender();
@@ -396,7 +384,8 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
         showFallback();
       },
     });
-  if (webgl.available && !painter) painter = local();
+  };
+  if (!painter) painter = local();
 
   /**
    * The render worker could not draw (no WebGL in workers, a script that failed to load, a scene
@@ -405,8 +394,14 @@ export function createStage(host: HTMLElement, options: StageOptions = {}): Stag
    */
   function drawHere(reason: string): void {
     if (disposed || !painter || painter.local) return;
-    console.warn(`The 3D view draws on the page instead of in a worker: ${reason}`);
     painter.dispose();
+    if (!probeWebGL().available) {
+      // No WebGL2 on the page either: what the figure says, not a warning, is the news.
+      painter = null;
+      showFallback();
+      return;
+    }
+    console.warn(`The 3D view draws on the page instead of in a worker: ${reason}`);
     const fresh = document.createElement('canvas');
     for (const name of ['class', 'tabindex', 'role', 'aria-label']) {
       const value = canvas.getAttribute(name);

@@ -58,11 +58,23 @@ for (const lesson of LESSONS) {
         return (original as any).call(this, type, ...rest);
       };
     });
+    // And in the render worker, which asks for its own context: no WebGL anywhere.
+    const noWebGL = `{ const original = OffscreenCanvas.prototype.getContext;
+      OffscreenCanvas.prototype.getContext = function (type, ...rest) {
+        return /webgl/i.test(type) ? null : original.call(this, type, ...rest);
+      }; }\n`;
+    let workerRouted = 0;
+    await page.route(/render-worker-[^/]*\.js$/, async (route) => {
+      const response = await route.fetch();
+      workerRouted += 1;
+      await route.fulfill({ response, body: noWebGL + (await response.text()) });
+    });
     await openLesson(page, lesson.id);
     await expect(page.locator('.lesson-figure')).toContainText(
       'This 3D view needs WebGL. The equations and controls still work.',
     );
     await expect(page.locator('.lesson-figure canvas')).toHaveCount(0);
+    expect(workerRouted, 'the render worker was asked too').toBe(1);
     const slider = page.locator('.lesson-controls input[type="range"]').first();
     const before = await slider.inputValue();
     await slider.focus();
