@@ -30,7 +30,7 @@ export function linkText(entry: ErratumEntry): string {
   const lesson = lessons.find((l) => l.id === link.lesson);
   const parts = [lesson ? `${lesson.title} (${lesson.section})` : link.lesson];
   if (link.equation) parts.push(PANEL_LABELS[link.equation]);
-  else if (link.section) parts.push(`section “${link.section}”`);
+  else if (link.section) parts.push(`section “${link.section.title}”`);
   if (link.printed) parts.push('as printed');
   else if (link.fails) parts.push('where it fails');
   return `See it live: ${parts.join(', ')} →`;

@@ -5,8 +5,15 @@
 import { lessons } from '../lessons/registry';
 import type { LessonEntry, LessonModule, MountedLesson } from '../lessons/types';
 import type { Stage } from '../render/stage';
-import { createUrlState, describeInvalid, parseHash, type InvalidParam } from '../ui/url-state';
+import {
+  createUrlState,
+  describeInvalid,
+  parseHash,
+  type InvalidParam,
+  type ParamSpec,
+} from '../ui/url-state';
 import { showNotice, type Notice } from '../ui/notice';
+import { holdInView } from '../ui/hold-in-view';
 import { TEXT_READY_ATTRIBUTE } from '../equations/lesson-text';
 import { el, setMeta, SITE } from './dom';
 import { embedHref, embedSnippet, fullLessonHref, HEIGHT_MESSAGE } from './router';
@@ -234,6 +241,7 @@ export function mountLessonPage(
         embed,
         reducedMotion,
       });
+      if (!embed) landOnSection(text, url.read(sectionLinkSchema).at, reportInvalid);
       const unknown = [...parseHash(location.hash).params.entries()]
         .filter(([key]) => !url.knownKeys.has(key))
         .map(([key, raw]) => ({ key, raw, expects: undefined }));
@@ -273,6 +281,44 @@ export function mountLessonPage(
       }
     },
   };
+}
+
+/** `at=<id>`: the link opens the lesson at the section whose heading has this id (lesson.md's `{#id}`). */
+const sectionLinkSchema = {
+  at: {
+    default: '',
+    parse: (raw: string) => (/^[a-z][a-z0-9-]{0,60}$/.test(raw) ? raw : undefined),
+    format: (value: string) => value,
+    expects: 'the id of a section of this lesson, such as slerp-matlab-title',
+  } satisfies ParamSpec<string>,
+};
+
+/**
+ * Scrolls the reading column to the heading `id` and focuses it, so that the keyboard goes on from
+ * there; an id the lesson has no heading for is reported like any other ignored setting.
+ */
+function landOnSection(
+  text: HTMLElement,
+  id: string,
+  reportInvalid: (invalid: InvalidParam[]) => void,
+): void {
+  if (!id) return;
+  const heading = text.querySelector<HTMLElement>(`#${CSS.escape(id)}`);
+  if (!heading || !/^H[1-6]$/.test(heading.tagName)) {
+    const ids = [...text.querySelectorAll<HTMLElement>('h2[id], h3[id]')].map((h) => h.id);
+    reportInvalid([
+      { key: 'at', raw: id, expects: `one of this lesson's sections: ${ids.join(', ')}` },
+    ]);
+    return;
+  }
+  // After layout, as a linked panel is (equation-panel.ts), and at the top: scroll-margin keeps
+  // the heading clear of a sticky figure.
+  requestAnimationFrame(() => {
+    heading.tabIndex = -1;
+    heading.focus({ preventScroll: true });
+    heading.scrollIntoView({ block: 'start' });
+    holdInView(heading);
+  });
 }
 
 /** Where the phone's choice of figure size is kept for the visit (the tab's session). */

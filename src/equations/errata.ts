@@ -41,10 +41,10 @@ export interface ErratumEntry {
      */
     readonly fails?: boolean;
     /**
-     * Where to look when no panel shows it: the heading of the lesson's section, as the lesson
-     * prints it. A link can only scroll to a panel (`eq`), so the link text names the section.
+     * Where to look when no panel shows it: the lesson's section, by its heading's id (lesson.md's
+     * `{#id}`; the link opens there, `at=`) and its title as the lesson prints it.
      */
-    readonly section?: string;
+    readonly section?: { readonly id: string; readonly title: string };
     /**
      * Live values of the lesson's text (`:live[id]` in its lesson.md) that the entry quotes, as
      * the linked view shows them: the numbers in `why` are the ones on screen.
@@ -148,6 +148,7 @@ export function deepLink(link: ErratumEntry['link']): string {
   for (const [k, v] of Object.entries(link.params)) params.set(k, v);
   if (link.equation) params.set('eq', link.equation);
   if (link.printed) params.set('printed', '1');
+  if (link.section) params.set('at', link.section.id);
   // Commas are legal in a fragment and keep vectors readable: `q=1,2,3`.
   const query = params.toString().replace(/%2C/gi, ',');
   return `#/${link.lesson}${query ? `?${query}` : ''}`;
@@ -214,7 +215,11 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\text{Figure 3 shows the cycle diagram}`,
     correct: T`\text{Figure 1 shows the cycle diagram}`,
     why: 'The cycle diagram is Figure 1; Figure 3 is roll, pitch and yaw.',
-    link: { lesson: 'algebra', params: {}, section: 'The quaternion group' },
+    link: {
+      lesson: 'algebra',
+      params: {},
+      section: { id: 'algebra-q8', title: 'The quaternion group' },
+    },
   },
   {
     id: 'P1',
@@ -223,7 +228,11 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\text{every subgroup of the quaternions is normal (Hamiltonian)}`,
     correct: T`\text{true of } Q_8 = \{\pm 1, \pm\mathbf{i}, \pm\mathbf{j}, \pm\mathbf{k}\}\text{, not of } \mathbb{H}^{\times} \text{ or the unit quaternions}`,
     why: 'Q8 is Hamiltonian, but the nonzero and the unit quaternions have non-normal subgroups (e.g. the rotations about one axis).',
-    link: { lesson: 'algebra', params: {}, section: 'The quaternion group' },
+    link: {
+      lesson: 'algebra',
+      params: {},
+      section: { id: 'algebra-q8', title: 'The quaternion group' },
+    },
   },
   {
     id: 'E5',
@@ -388,7 +397,7 @@ export const ERRATA: readonly ErratumEntry[] = [
       lesson: 'slerp',
       // The default keys (the "Four paths" preset), with only the two paths compared drawn.
       params: { show: 'slerp,euler' },
-      section: '4.2.1 Animation',
+      section: { id: 'slerp-animation', title: '4.2.1 Animation' },
       live: { 'euler-swept': '274°', 'slerp-swept': '143°' },
     },
   },
@@ -494,7 +503,7 @@ export const ERRATA: readonly ErratumEntry[] = [
       lesson: 'slerp',
       // The paper's keys p = [1 0 0 0], q = [1 0 1 0] at t = 1/100: one step of the listing.
       params: { q0: '1,0,0,0', q1: '1,0,1,0', t: '0.01' },
-      section: 'The paper’s MATLAB example (Figures 6 and 7)',
+      section: { id: 'slerp-matlab-title', title: 'The paper’s MATLAB example (Figures 6 and 7)' },
     },
   },
   {
@@ -521,7 +530,7 @@ export const ERRATA: readonly ErratumEntry[] = [
     link: {
       lesson: 'slerp',
       params: { q0: '1,0,0,0', q1: '1,0,1,0', t: '0.5', n: '2' },
-      section: 'The paper’s MATLAB example (Figures 6 and 7)',
+      section: { id: 'slerp-matlab-title', title: 'The paper’s MATLAB example (Figures 6 and 7)' },
     },
   },
 ];

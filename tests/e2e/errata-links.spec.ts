@@ -4,7 +4,7 @@
  * the link names (by the label that panel shows), scrolled to and focused. A link "as printed"
  * shows that entry's printed form failing, a precondition link that breaks the precondition shows
  * the panel's own check failing, and every other linked panel holds. A link to a part of a lesson
- * with no panel names a section the lesson has, and the numbers an entry quotes are on screen.
+ * with no panel opens at the section it names, and the numbers an entry quotes are on screen.
  * One test per lesson, each walking through that lesson's entries.
  */
 import type { Page } from '@playwright/test';
@@ -24,7 +24,7 @@ async function follow(page: Page, entry: ErratumEntry): Promise<void> {
   await expect(anchor).toHaveAttribute('href', deepLink(link));
   // The text says where to look, and what the panel shows there.
   if (link.equation) await expect(anchor).toContainText(`, ${PANEL_LABELS[link.equation]}`);
-  if (link.section) await expect(anchor).toContainText(`, section “${link.section}”`);
+  if (link.section) await expect(anchor).toContainText(`, section “${link.section.title}”`);
   if (link.printed) await expect(anchor).toContainText(', as printed →');
   else await expect(anchor).not.toContainText('as printed');
   if (link.fails) await expect(anchor).toContainText(', where it fails →');
@@ -71,12 +71,12 @@ async function expectLinkedPanel(page: Page, entry: ErratumEntry): Promise<void>
 async function expectSectionAndNumbers(page: Page, entry: ErratumEntry): Promise<void> {
   const { link } = entry;
   if (link.section) {
-    const heading = page
-      .locator('.lesson-text')
-      .getByRole('heading', { name: link.section, exact: true });
+    // Opened there: the heading is on screen without a scroll of ours, and focused.
+    const heading = page.locator(`.lesson-text #${link.section.id}`);
     await expect(heading).toHaveCount(1);
-    await heading.scrollIntoViewIfNeeded();
-    await expect(heading).toBeVisible();
+    await expect(heading).toHaveText(link.section.title);
+    await expect.soft(heading, `${entry.id} lands on its section`).toBeInViewport();
+    await expect(heading).toBeFocused();
   }
   for (const [id, text] of Object.entries(link.live ?? {})) {
     await expect(page.locator(`.lesson-text [data-live="${id}"]`)).toHaveText(text);

@@ -151,3 +151,21 @@ test('a link to a tiny quaternion reproduces it exactly, and q q* shows its true
   await expect(panel).not.toContainText('no inverse');
   await expect(panel.locator('.katex-html').first()).toContainText('2.00×10−14');
 });
+
+test('a link with at= opens the lesson at that section, and an at= the lesson lacks names the ones it has', async ({
+  page,
+}) => {
+  await openLesson(page, 'slerp', { query: 'at=slerp-degenerate' });
+  const heading = page.locator('.lesson-text #slerp-degenerate');
+  await expect(heading).toBeInViewport();
+  await expect(heading).toBeFocused();
+  await expect(page.locator('.notice-url')).toHaveCount(0);
+
+  await page.goto('about:blank');
+  await openLesson(page, 'slerp', { query: 'at=no-such-part' });
+  await expect(page.locator('.notice-url')).toContainText(
+    "Ignored at=no-such-part: expected one of this lesson's sections: slerp-graphics, slerp-animation",
+  );
+  // Nothing scrolled: the lesson opens at its top.
+  expect(await page.evaluate(() => window.scrollY)).toBe(0);
+});

@@ -106,9 +106,13 @@ function linkedView(e: ErratumEntry): EquationView {
 }
 
 /** The headings of a lesson's text (## and ###), without their `{#id}`. */
-function headings(id: LessonId): string[] {
+/** The `##` and `###` headings of a lesson's Markdown: `{ id, title }`, id '' where it has none. */
+function headings(id: LessonId): { id: string; title: string }[] {
   const md = readFileSync(new URL(`../../src/lessons/${id}/lesson.md`, import.meta.url), 'utf8');
-  return [...md.matchAll(/^#{2,3} (.+?)(?: \{#[\w-]+\})?$/gm)].map((m) => m[1]!);
+  return [...md.matchAll(/^#{2,3} (.+?)(?: \{#([\w-]+)\})?$/gm)].map((m) => ({
+    title: m[1]!,
+    id: m[2] ?? '',
+  }));
 }
 
 describe('the errata data', () => {
@@ -241,12 +245,13 @@ describe('the errata data', () => {
     for (const e of ERRATA) expect(e.link.equation && e.link.section, e.id).toBeFalsy();
   });
 
-  it('names the section to read where no panel shows an entry, by a heading its lesson has', () => {
+  it('opens at the section to read where no panel shows an entry, by a heading its lesson has, and names it', () => {
     const sections = ERRATA.filter((e) => e.link.section);
     expect(sections.map((e) => e.id)).toEqual(['T2', 'P1', 'P6', 'M1', 'T5']);
     for (const e of sections) {
-      expect(headings(e.link.lesson), e.id).toContain(e.link.section);
-      expect(linkText(e), e.id).toContain(`section “${e.link.section}”`);
+      expect(headings(e.link.lesson), e.id).toContainEqual(e.link.section);
+      expect(linkText(e), e.id).toContain(`section “${e.link.section!.title}”`);
+      expect(deepLink(e.link), e.id).toMatch(new RegExp(`[?&]at=${e.link.section!.id}(&|$)`));
     }
   });
 
