@@ -14,6 +14,7 @@ import {
 } from '../ui/url-state';
 import { showNotice, type Notice } from '../ui/notice';
 import { holdInView } from '../ui/hold-in-view';
+import { leaveOut, partsOf, readShow, type EmbedPart } from '../ui/embed-parts';
 import { TEXT_READY_ATTRIBUTE } from '../equations/lesson-text';
 import { el, setMeta, SITE } from './dom';
 import { embedHref, embedSnippet, fullLessonHref, HEIGHT_MESSAGE } from './router';
@@ -242,6 +243,7 @@ export function mountLessonPage(
         reducedMotion,
       });
       if (!embed) landOnSection(text, url.read(sectionLinkSchema).at, reportInvalid);
+      else showChosenParts(article, [controls, keyPanels], reportInvalid);
       const unknown = [...parseHash(location.hash).params.entries()]
         .filter(([key]) => !url.knownKeys.has(key))
         .map(([key, raw]) => ({ key, raw, expects: undefined }));
@@ -319,6 +321,31 @@ function landOnSection(
     heading.scrollIntoView({ block: 'start' });
     holdInView(heading);
   });
+}
+
+/**
+ * An embed with `show=` keeps only the parts it lists (ui/embed-parts.ts). An id the lesson has no
+ * part for is reported, with the ones it has, like any other ignored setting.
+ */
+function showChosenParts(
+  article: HTMLElement,
+  slots: readonly HTMLElement[],
+  reportInvalid: (invalid: InvalidParam[]) => void,
+): void {
+  const show = readShow(location.search);
+  if (!show) return;
+  leaveOut(article, show.ids);
+  const parts = partsOf(slots);
+  const known = new Set(parts.map((p) => p.id));
+  const wrong = [...show.malformed, ...show.ids.filter((id) => !known.has(id))];
+  if (wrong.length > 0)
+    reportInvalid(
+      wrong.map((raw) => ({
+        key: 'show',
+        raw,
+        expects: `the ids of this embed's parts, or none: ${parts.map((p) => p.id).join(', ')}`,
+      })),
+    );
 }
 
 /** Where the phone's choice of figure size is kept for the visit (the tab's session). */
@@ -457,6 +484,37 @@ function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
   );
   const option = (input: HTMLInputElement) =>
     el('label', { className: 'embed-option' }, input, ` ${input.dataset.label}`);
+  // The parts the embed can keep, as the preview has them (an embed mounts panels of its own).
+  const partBoxes = new Map<string, HTMLInputElement>();
+  const partList = el('div', { className: 'embed-part-list' });
+  const partsBox = el(
+    'fieldset',
+    { className: 'embed-parts', attrs: { hidden: '' } },
+    el('legend', { text: 'Panels and controls to show' }),
+    partList,
+  );
+  /** null: every part (no `show=`), else the ids checked. */
+  const shown = (): string[] | null => {
+    const boxes = [...partBoxes.values()];
+    return boxes.every((b) => b.checked)
+      ? null
+      : boxes.filter((b) => b.checked).map((b) => b.value);
+  };
+  const listParts = (parts: readonly EmbedPart[]): void => {
+    if (parts.map((p) => p.id).join() === [...partBoxes.keys()].join()) return;
+    const was = new Map([...partBoxes].map(([key, box]) => [key, box.checked]));
+    partBoxes.clear();
+    partList.replaceChildren(
+      ...parts.map((part) => {
+        const box = checkbox(`part-${part.id}`, part.label, was.get(part.id) ?? true);
+        box.value = part.id;
+        box.addEventListener('change', () => load());
+        partBoxes.set(part.id, box);
+        return option(box);
+      }),
+    );
+    partsBox.hidden = parts.length === 0;
+  };
   const heightNote = el('p', { className: 'embed-height', attrs: { 'aria-live': 'polite' } });
   const preview = el('iframe', {
     className: 'embed-preview',
@@ -479,6 +537,7 @@ function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
       option(figureBox),
       option(scriptBox),
     ),
+    partsBox,
     el('label', {
       attrs: { for: id('code') },
       text: 'Paste this into your course page to embed this view:',
@@ -499,6 +558,7 @@ function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
       height: measured,
       figure: figureBox.checked,
       script: scriptBox.checked,
+      show: shown(),
     });
   const refresh = (): void => {
     textarea.value = snippet();
@@ -511,7 +571,7 @@ function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
     measured = undefined;
     const w = widthOf();
     preview.style.width = w ? `${w}px` : '100%';
-    preview.src = embedHref(href(), { figure: figureBox.checked });
+    preview.src = embedHref(href(), { figure: figureBox.checked, show: shown() });
     refresh();
   };
   const onMessage = (event: MessageEvent): void => {
@@ -528,6 +588,12 @@ function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
     if (typeof data.height !== 'number' || !(data.height > 0)) return;
     measured = Math.ceil(data.height);
     preview.style.height = `${measured}px`;
+    try {
+      const doc = preview.contentDocument;
+      if (doc) listParts(partsOf([...doc.querySelectorAll('.lesson-controls, .lesson-keypanels')]));
+    } catch {
+      // Not this origin after all: the panel offers the width and the figure only.
+    }
     refresh();
   };
   for (const input of [widthSelect, figureBox, scriptBox])

@@ -36,6 +36,7 @@ export function fullLessonHref(href: string): string {
   const url = new URL(href);
   url.searchParams.delete('embed');
   url.searchParams.delete('figure');
+  url.searchParams.delete('show');
   return url.toString();
 }
 
@@ -49,14 +50,24 @@ export interface EmbedOptions {
   readonly figure?: boolean;
   /** Adds the host-page script that resizes the iframe to its content (public/embed-v1.js). */
   readonly script?: boolean;
+  /**
+   * The parts the embed keeps (`show=`, ui/embed-parts.ts), or null for all of them; an empty
+   * list keeps none (`show=none`).
+   */
+  readonly show?: readonly string[] | null;
 }
 
-/** The embed version of a view's URL: `embed=1` (and `figure=0`) before the hash. */
-export function embedHref(href: string, options: Pick<EmbedOptions, 'figure'> = {}): string {
+/** The embed version of a view's URL: `embed=1` (and `figure=0`, `show=…`) before the hash. */
+export function embedHref(
+  href: string,
+  options: Pick<EmbedOptions, 'figure' | 'show'> = {},
+): string {
   const url = new URL(href);
   url.searchParams.set('embed', '1');
   if (options.figure === false) url.searchParams.set('figure', '0');
   else url.searchParams.delete('figure');
+  if (options.show) url.searchParams.set('show', options.show.join(',') || 'none');
+  else url.searchParams.delete('show');
   return url.toString().replace(/%2C/gi, ',');
 }
 

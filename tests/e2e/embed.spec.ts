@@ -222,3 +222,63 @@ test('an embed can leave the figure out, and its “Open full lesson” follows 
   expect(hash).toContain('beta=80');
   expect(new URL((await open.getAttribute('href'))!).search).toBe('');
 });
+
+for (const lesson of LESSONS) {
+  test(`${lesson.id}: the Embed panel offers each panel and control, and the embed keeps only those left checked`, async ({
+    page,
+  }) => {
+    await page.goto(`./#/${lesson.id}`);
+    await expect(page.locator(`article[data-lesson="${lesson.id}"]`)).toHaveAttribute(
+      'data-ready',
+      'true',
+    );
+    await page.getByRole('button', { name: 'Embed' }).click();
+    const boxes = page.locator('.embed-parts input[type="checkbox"]');
+    // Listed from the preview, which is the embed itself: its own key panels included.
+    await expect.poll(() => boxes.count()).toBeGreaterThanOrEqual(2);
+    const ids = await boxes.evaluateAll((inputs) =>
+      inputs.map((i) => (i as HTMLInputElement).value),
+    );
+    for (const box of await boxes.all()) await expect(box).toBeChecked();
+    // All checked: no show= at all.
+    await expect(page.locator('.embed-code')).not.toHaveValue(/show=/);
+
+    const [left, ...kept] = ids as [string, ...string[]];
+    await boxes.first().uncheck();
+    await expect(page.locator('.embed-code')).toHaveValue(
+      new RegExp(`\\?embed=1&amp;show=${kept.join(',')}#/${lesson.id}`),
+    );
+    // The preview is that embed: the part left out is gone, the others are there.
+    const preview = page.frameLocator('.embed-preview');
+    const part = (id: string) => preview.locator(`[data-part="${id}"], .eqp[data-eq="${id}"]`);
+    await expect(preview.locator('article')).toHaveAttribute('data-ready', 'true');
+    for (const element of await part(left).all()) await expect(element).toBeHidden();
+    await expect(part(kept[0]!).first()).toBeAttached();
+    expect(
+      await part(kept[0]!)
+        .first()
+        .evaluate((e) => getComputedStyle(e).display),
+    ).not.toBe('none');
+    // Nothing left checked: show=none, the figure alone.
+    for (const box of await boxes.all()) await box.uncheck();
+    await expect(page.locator('.embed-code')).toHaveValue(/show=none/);
+  });
+}
+
+test('an embed with show= keeps the parts it lists, and names the parts it has for one it lacks', async ({
+  page,
+}) => {
+  await page.goto(`./?embed=1&show=eq5,t,nope#/slerp`);
+  await expect(page.locator('article[data-lesson="slerp"]')).toHaveAttribute('data-ready', 'true');
+  await expect(page.locator('.eqp[data-eq="eq5"]')).toBeVisible();
+  await expect(page.getByRole('slider', { name: 't' })).toBeVisible();
+  await expect(page.locator('.eqp[data-eq="eq6"]')).toBeHidden();
+  await expect(page.locator('[data-part="chart"]')).toBeHidden();
+  await expect(page.locator('[data-part="keys"]')).toBeHidden();
+  await expect(page.locator('.notice-url')).toContainText(
+    "Ignored show=nope: expected the ids of this embed's parts, or none: t, trails,",
+  );
+  // The full lesson shows everything again: show= belongs to the embed.
+  const open = page.getByRole('link', { name: /open full lesson/i });
+  expect(new URL((await open.getAttribute('href'))!).search).toBe('');
+});

@@ -7,6 +7,7 @@ import type { Quat } from '../../math';
 import { createSlider, type Slider } from '../../ui/controls';
 import { createQuatField, type QuatField } from '../../ui/quat-field';
 import { QUAT_PART_LIMIT } from '../../ui/url-state';
+import { markPart } from '../../ui/embed-parts';
 import { setAttr } from '../../ui/text';
 import { COLORS } from './scene';
 import { PRESETS, type AlgebraState } from './state';
@@ -103,7 +104,14 @@ export function createAlgebraControls(
     },
   );
 
-  element.append(presetRow, fields.q.element, coeffBox, fields.r.element, fields.s.element);
+  // Each a part that an embed can leave out (`show=`).
+  element.append(
+    markPart(presetRow, 'presets', 'Presets'),
+    markPart(fields.q.element, 'q', 'q'),
+    markPart(coeffBox, 'coefficients', 'The sliders of q'),
+    markPart(fields.r.element, 'r', 'r'),
+    markPart(fields.s.element, 's', 's'),
+  );
 
   const markPresets = (next: AlgebraState): void => {
     for (const { preset, button } of presetButtons) {

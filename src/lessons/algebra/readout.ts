@@ -6,6 +6,7 @@
 import { formatPlain, quatPlain } from '../../equations';
 import { add, conjugate, inverse, multiply, norm } from '../../math';
 import { renderTex } from '../../ui/katex';
+import { markPart } from '../../ui/embed-parts';
 import { setText } from '../../ui/text';
 import { COLORS } from './scene';
 import { commutator, type AlgebraState } from './state';
@@ -58,7 +59,8 @@ export function createReadout(): AlgebraReadout {
 
   const element = document.createElement('div');
   element.className = 'al-key';
-  element.append(readout);
+  // A part of its own (`show=`): an embed's panels go beside it, in the same box.
+  element.append(markPart(readout, 'values', 'The live values'));
 
   return {
     element,

@@ -5,6 +5,7 @@
  */
 import { length, vec3 } from '../../math';
 import { createSlider, type Slider } from '../../ui/controls';
+import { markPart } from '../../ui/embed-parts';
 import { setAttr, setHidden, setText } from '../../ui/text';
 import { COLORS } from './scene';
 import {
@@ -205,7 +206,15 @@ export function createCrossControls(
   scalarBox.append(summary, scalarHelp, ...scalarSliders.map((s) => s.element));
   if (!isPure(initial)) scalarBox.open = true;
 
-  controls.append(presetRow, flip, vectors, note, polarBox, scalarBox);
+  // Each a part that an embed can leave out (`show=`).
+  controls.append(
+    markPart(presetRow, 'presets', 'Presets'),
+    markPart(flip, 'swap', 'Swap q and r'),
+    markPart(vectors, 'vectors', 'The sliders of q and r'),
+    note,
+    markPart(polarBox, 'polar', 'r by length and angle'),
+    markPart(scalarBox, 'scalars', 'Scalar parts'),
+  );
 
   return {
     element: controls,

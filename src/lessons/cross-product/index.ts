@@ -9,6 +9,7 @@
  */
 import { eq3, eq4 } from '../../equations';
 import { vec3 } from '../../math';
+import { markPart } from '../../ui/embed-parts';
 import { mountEquationPanels, type EquationPanels } from '../../ui/equation-panel';
 import { mountLessonText } from '../../ui/lesson-text';
 import type { LessonContext, MountedLesson } from '../types';
@@ -46,7 +47,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const readout = createReadout();
   const keyHost = document.createElement('div');
   keyHost.className = 'cp-key';
-  keyHost.append(readout.element);
+  keyHost.append(markPart(readout.element, 'values', 'The live values'));
   slots.keyPanels.append(keyHost);
   const keyPanels: EquationPanels<CrossState> | null = embed
     ? mountEquationPanels(keyHost, embedPanels, state, { url })

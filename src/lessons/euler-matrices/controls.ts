@@ -15,6 +15,7 @@ import {
 import { createTextField } from '../../ui/text-field';
 import { createAxisField } from '../../ui/axis-field';
 import { inlineControls } from '../../ui/prose';
+import { markPart } from '../../ui/embed-parts';
 import { setAttr, setHidden, setText } from '../../ui/text';
 import { signedAxisAngle } from './equations';
 import {
@@ -204,15 +205,18 @@ export function createModelControls(
   status.setAttribute('aria-live', 'polite');
   const playRow = controlRow(play);
   const row = controlRow(swapToggle.element, negToggle.element, reset);
+  // Each a part that an embed can leave out (`show=`), named by place: their labels follow the order.
   const parts = [
-    orderSelect.element,
-    conventionSelect.element,
-    viewSelect.element,
-    ...sliders.map((s) => s.element),
-    stepper.element,
-    playRow,
-    row,
-    typedBox,
+    markPart(orderSelect.element, 'order', 'Order of the three turns'),
+    markPart(conventionSelect.element, 'axes', 'Intrinsic or extrinsic'),
+    markPart(viewSelect.element, 'turns', 'Active or passive'),
+    ...sliders.map((s, i) =>
+      markPart(s.element, `angle${i + 1}`, `${['First', 'Second', 'Third'][i]} angle`),
+    ),
+    markPart(stepper.element, 'steps', 'The turns one by one, and Play'),
+    markPart(playRow, 'steps', 'The turns one by one, and Play'),
+    markPart(row, 'swap', 'Swap, −q and reset'),
+    markPart(typedBox, 'typed', 'Type a matrix or quaternion'),
     status,
   ];
   host.append(...parts);

@@ -11,6 +11,7 @@ import {
   type Slider,
   type Toggle,
 } from '../../ui/controls';
+import { markPart } from '../../ui/embed-parts';
 import { setAttr, setText } from '../../ui/text';
 import {
   CONVENTIONS,
@@ -160,14 +161,19 @@ export function createGimbalControls(
   demoHint.textContent =
     'Turns the airplane 30° each way about the lost axis and shows the ring angles that follow it.';
 
+  // Each a part that an embed can leave out (`show=`); the demo's hint goes with its buttons.
   const elements = [
-    orderSelect.element,
-    sliders.alpha.element,
-    sliders.beta.element,
-    sliders.gamma.element,
-    controlRow(lockToggle.element, demoToggle.element, resetButton),
-    demoHint,
-    meterBox,
+    markPart(orderSelect.element, 'convention', 'Convention'),
+    markPart(sliders.alpha.element, 'outer', 'Outer ring'),
+    markPart(sliders.beta.element, 'middle', 'Middle ring'),
+    markPart(sliders.gamma.element, 'inner', 'Inner ring'),
+    markPart(
+      controlRow(lockToggle.element, demoToggle.element, resetButton),
+      'lock',
+      'Lock, lost-axis demo and reset',
+    ),
+    markPart(demoHint, 'lock', 'Lock, lost-axis demo and reset'),
+    markPart(meterBox, 'meter', 'Distance from gimbal lock'),
   ];
   let shownOrder = initialConvention.order;
   return {

@@ -5,6 +5,7 @@
  * reading column is lesson.md.
  */
 import type { Vec3 } from '../../math';
+import { markPart } from '../../ui/embed-parts';
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { controlRow, createButton, createToggle } from '../../ui/controls';
 import { mountLessonText } from '../../ui/lesson-text';
@@ -137,7 +138,11 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   );
   presetRow.setAttribute('role', 'group');
   presetRow.setAttribute('aria-label', 'Presets, played as a flight');
-  slots.controls.append(presetRow, controlRow(flyToggle.element), flight.element);
+  slots.controls.append(
+    markPart(presetRow, 'presets', 'Presets'),
+    markPart(controlRow(flyToggle.element), 'fly', 'Fly by quaternion'),
+    markPart(flight.element, 'fly', 'Fly by quaternion'),
+  );
 
   // ---------------------------------------------------------------- one state, every view
   const round = (v: number) => Math.round(v * 100) / 100;

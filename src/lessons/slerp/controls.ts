@@ -6,6 +6,7 @@
  */
 import { negate, type Quat } from '../../math';
 import { createButton, createSelect, createSlider, createToggle } from '../../ui/controls';
+import { markPart } from '../../ui/embed-parts';
 import { setAttr } from '../../ui/text';
 import { fmt, lerpNorm } from './equations';
 import { createKeyEditors } from './key-editors';
@@ -157,14 +158,19 @@ export function createControls(initial: SlerpState, actions: ControlActions): Sl
   syncPresets(initial);
 
   return {
+    // Each a part that an embed can leave out (`show=`); the preset note goes with its presets.
     elements: [
-      el('div', 'control-row slerp-time', playButton, tSlider.element),
-      methodRow,
-      el('div', 'control-row slerp-switches', shortestToggle.element, flipButton, follow.element),
-      presetRow,
-      presetNote,
-      readout,
-      keys.element,
+      markPart(el('div', 'control-row slerp-time', playButton, tSlider.element), 't', 't and Play'),
+      markPart(methodRow, 'trails', 'Trails shown'),
+      markPart(
+        el('div', 'control-row slerp-switches', shortestToggle.element, flipButton, follow.element),
+        'follow',
+        'Shortest path and what the model follows',
+      ),
+      markPart(presetRow, 'presets', 'Presets'),
+      markPart(presetNote, 'presets', 'Presets'),
+      markPart(readout, 'readout', 'The angles read out'),
+      markPart(keys.element, 'keys', 'The keys q₀ and q₁'),
     ],
     readout,
     setPlaying(playing) {

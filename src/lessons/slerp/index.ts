@@ -5,6 +5,7 @@
  * listing replayed number for number. The reading column is lesson.md (its live parts are in
  * parts.ts). One state; every view is redrawn from it by `render()`.
  */
+import { markPart } from '../../ui/embed-parts';
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { mountLessonText } from '../../ui/lesson-text';
 import { createLiveViews } from '../../ui/rest';
@@ -99,7 +100,10 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   const arcStatus = document.createElement('p');
   arcStatus.className = 'slerp-arc-status';
   arcStatus.dataset.testid = 'slerp-arc-status';
-  slots.keyPanels.append(chart.element, arcStatus);
+  slots.keyPanels.append(
+    markPart(chart.element, 'chart', 'The chart of angle against t'),
+    arcStatus,
+  );
   // Embedded, with no reading column, the section's two equations come with the chart.
   const key = context.embed
     ? mountEquationPanels(
