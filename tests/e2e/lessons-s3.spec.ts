@@ -277,6 +277,28 @@ test.describe('lesson euler-matrices', () => {
 });
 
 test.describe('lesson gimbal', () => {
+  test('a link with yaw and no order opens in ZYX with a note, and one mixing the names says what it left unread', async ({
+    page,
+  }) => {
+    await openLesson(page, 'gimbal', { query: 'yaw=30&pitch=-10' });
+    const note = page.locator('.gimbal-link-note');
+    await expect(note).toHaveText(/^Read as the aircraft’s order ZYX/);
+    const yaw = page.getByRole('slider', { name: /ψ: outer ring/ });
+    await expect(yaw).toHaveValue('30');
+    await expect(page.getByRole('slider', { name: /θ: middle ring/ })).toHaveValue('-10');
+    await yaw.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(note).toHaveCount(0);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('order=ZYX');
+
+    await page.goto('about:blank');
+    await openLesson(page, 'gimbal', { query: 'order=XYZ&yaw=30' });
+    await expect(page.locator('.gimbal-link-note')).toHaveText(
+      'This link’s yaw is not read: in XYZ the rings are alpha, beta, gamma (add order=ZYX for yaw, pitch, roll).',
+    );
+    await expect(page.getByRole('slider', { name: /α: outer ring/ })).toHaveValue('20');
+  });
+
   test('locked at β = 90°: two degrees of freedom, the status names α and γ, the margin is stated', async ({
     page,
   }) => {

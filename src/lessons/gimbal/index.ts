@@ -21,7 +21,8 @@ import {
   conventionOf,
   followAngles,
   freedomOf,
-  fromParams,
+  givenSchema,
+  readLink,
   inOrder,
   lockDistance,
   lostAxisOf,
@@ -46,7 +47,8 @@ function meterText(s: GimbalState, lock: 'free' | 'near' | 'locked'): string {
 
 export function mount(_host: HTMLElement, context: LessonContext): MountedLesson {
   const { stage, slots, url, reducedMotion } = context;
-  let state: GimbalState = fromParams(url.read(schema));
+  const read = readLink(url.read(schema), url.read(givenSchema));
+  let state: GimbalState = read.state;
 
   stage.setView([4.7, 3.3, 2.7]);
   const scene = createGimbalScene(stage);
@@ -144,10 +146,20 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     markPart(flight.element, 'fly', 'Fly by quaternion'),
   );
 
+  // How a link that mixes the two orders' names was read: above the controls until a change.
+  const linkNote = read.note ? document.createElement('p') : null;
+  if (linkNote) {
+    linkNote.className = 'lesson-status gimbal-link-note';
+    linkNote.setAttribute('role', 'status');
+    linkNote.textContent = read.note;
+    slots.controls.prepend(linkNote);
+  }
+
   // ---------------------------------------------------------------- one state, every view
   const round = (v: number) => Math.round(v * 100) / 100;
   function update(patch: Partial<GimbalState>, demoAxis?: Vec3, flying = false): void {
     const next = { ...state, ...patch };
+    linkNote?.remove();
     // Slider-sized values in the URL and on screen (the demo produces long decimals).
     state = {
       order: orderOf(next),

@@ -23,7 +23,7 @@ import {
   toEuler,
 } from '../../math';
 import type { EulerAngles, Quat, Vec3 } from '../../math';
-import { boolParam, enumParam, numberParam, type Values } from '../../ui/url-state';
+import { boolParam, enumParam, numberParam, type ParamSpec, type Values } from '../../ui/url-state';
 
 const angle = (value: number) => numberParam({ default: value, min: -180, max: 180 });
 
@@ -120,6 +120,53 @@ export function fromParams(values: Values<typeof schema>): GimbalState {
     gamma: zyx ? values.roll : values.gamma,
     fly: values.fly,
   };
+}
+
+const given = () => numberParam({ default: Number.NaN, min: -180, max: 180 });
+/**
+ * Which angle names a link gives at all (NaN: absent) and whether it names its order: read beside
+ * {@link schema}, whose defaults cannot tell "absent" from "at the default".
+ */
+export const givenSchema = {
+  order: {
+    default: '',
+    parse: (raw: string) => raw,
+    format: (value: string) => value,
+    expects: 'XYZ or ZYX',
+  } satisfies ParamSpec<string>,
+  alpha: given(),
+  beta: given(),
+  gamma: given(),
+  yaw: given(),
+  pitch: given(),
+  roll: given(),
+};
+
+/**
+ * The state a link gives, and how it was read when that needs saying. A link that names no order
+ * but gives only the aircraft's names (`yaw=30`) means ZYX, and is read so. Angles under the other
+ * order's names than the one the link uses are not read, and the note says which and why.
+ */
+export function readLink(
+  values: Values<typeof schema>,
+  present: Values<typeof givenSchema>,
+): { state: GimbalState; note: string | null } {
+  const has = (keys: readonly (keyof typeof present)[]) =>
+    keys.filter((k) => Number.isFinite(present[k]));
+  const xyz = has(['alpha', 'beta', 'gamma']);
+  const zyx = has(['yaw', 'pitch', 'roll']);
+  if (!present.order && zyx.length > 0 && xyz.length === 0)
+    return {
+      state: fromParams({ ...values, order: 'ZYX' }),
+      note: `Read as the aircraft’s order ZYX, since this link gives ${zyx.join(', ')}: add order=ZYX to say so.`,
+    };
+  const order = values.order;
+  const unused = order === 'ZYX' ? xyz : zyx;
+  const note =
+    unused.length > 0
+      ? `This link’s ${unused.join(', ')} ${unused.length > 1 ? 'are' : 'is'} not read: in ${order} the rings are ${CONVENTIONS[order].params.join(', ')}${order === 'XYZ' ? ' (add order=ZYX for yaw, pitch, roll)' : ''}.`
+      : null;
+  return { state: fromParams(values), note };
 }
 
 /** The params of `s`: the other order's names are left at their defaults, so not written. */

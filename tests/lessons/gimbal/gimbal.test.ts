@@ -28,7 +28,9 @@ import {
   schema,
   wrapDegrees,
   fromParams,
+  givenSchema,
   inOrder,
+  readLink,
   toParams,
 } from '../../../src/lessons/gimbal/state';
 import rotations from '../../fixtures/rotations.json';
@@ -165,6 +167,36 @@ describe('the aircraft order, ZYX', () => {
     ]);
     expect(params.has('alpha') || params.has('beta') || params.has('gamma')).toBe(false);
     expect(fromParams(readParams(schema, params).values)).toEqual(s);
+  });
+
+  const linkRead = (query: string) => {
+    const params = new URLSearchParams(query);
+    return readLink(readParams(schema, params).values, readParams(givenSchema, params).values);
+  };
+
+  it('reads a link that gives yaw, pitch or roll but no order as ZYX, and says so', () => {
+    const { state, note } = linkRead('yaw=30&pitch=-10');
+    expect(state).toMatchObject({ order: 'ZYX', alpha: 30, beta: -10, gamma: 20 });
+    expect(note).toBe(
+      'Read as the aircraft’s order ZYX, since this link gives yaw, pitch: add order=ZYX to say so.',
+    );
+  });
+
+  it('does not read the other order’s names when the link names its order, and says which and why', () => {
+    const xyz = linkRead('order=XYZ&yaw=30&beta=10');
+    expect(xyz.state).toMatchObject({ order: 'XYZ', alpha: 20, beta: 10, gamma: 40 });
+    expect(xyz.note).toBe(
+      'This link’s yaw is not read: in XYZ the rings are alpha, beta, gamma (add order=ZYX for yaw, pitch, roll).',
+    );
+    const zyx = linkRead('order=ZYX&alpha=5&gamma=6&pitch=7');
+    expect(zyx.state).toMatchObject({ order: 'ZYX', alpha: 40, beta: 7, gamma: 20 });
+    expect(zyx.note).toBe(
+      'This link’s alpha, gamma are not read: in ZYX the rings are yaw, pitch, roll.',
+    );
+    // A link in one order's names alone needs no note.
+    expect(linkRead('order=ZYX&yaw=1').note).toBeNull();
+    expect(linkRead('beta=80').note).toBeNull();
+    expect(linkRead('').note).toBeNull();
   });
 
   it('keeps the airplane where it is when the convention changes, both ways', () => {
