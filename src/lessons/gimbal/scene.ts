@@ -277,7 +277,8 @@ export function createGimbalScene(stage: Stage): GimbalScene {
       if (n) {
         lost.set({ x: n.x * 2.1, y: n.y * 2.1, z: n.z * 2.1 });
         lostBack.set({ x: -n.x * 2.1, y: -n.y * 2.1, z: -n.z * 2.1 });
-        lostLabel.position.set(n.x * 1.85, n.y * 1.85, n.z * 1.85);
+        // Past the arrow's tip, outside the rings: inside them it covered a ring's own label.
+        lostLabel.position.set(n.x * 2.3, n.y * 2.3, n.z * 2.3);
       }
     },
     dispose() {
