@@ -1,7 +1,8 @@
 /**
  * The rotation-proof lesson's state and URL schema. One `ProofState` drives the scene, the readout
  * and the panels: the half-angle θ and the axis u of `r = cos θ + u sin θ`, a vector q (the pure
- * quaternion that R turns), and which case of the proof of Thm 2.2.2 the figure follows.
+ * quaternion that R turns), and which case of the proof of Thm 2.2.2 the figure follows, and the
+ * scale λ of the panel on λr (erratum P7), which leaves the figure's unit r alone.
  */
 import {
   add3,
@@ -51,6 +52,13 @@ export interface ProofState {
   readonly s: number;
   /** Any quaternion, typed, for Thm 2.2.1's polar form. Never zero. */
   readonly p: Quat;
+  /**
+   * The real λ of the panel on λr (erratum P7): λ times the r above (−r with the double-cover
+   * switch, so λ = −1 undoes it). Only that panel scales; the figure and the other panels keep the
+   * unit r. Never 0, and within [−{@link LAMBDA_MAX}, {@link LAMBDA_MAX}] at least
+   * {@link LAMBDA_MIN} from 0 (see {@link lambdaProblem}).
+   */
+  readonly lambda: number;
 }
 
 /** θ modulo 360° in [0, 360): r(θ + 360°) = r(θ) exactly, so nothing is lost. */
@@ -118,6 +126,42 @@ export const Q_MAX = 3;
 
 export const S_MAX = 0.9;
 
+/** The largest |λ| (the slider's ends). */
+export const LAMBDA_MAX = 3;
+/**
+ * The smallest |λ| other than 0 itself: below it λ²|q| falls under the noise that prints as 0, so
+ * the r* sandwich would show a 0 that is not one.
+ */
+export const LAMBDA_MIN = 0.01;
+
+/**
+ * Why λ cannot scale r, as a sentence for the field (without its "still using …"), or null when
+ * it can: 0 has no inverse, so (0r) q (0r)⁻¹ is not defined; the URL refuses the same values.
+ */
+export function lambdaProblem(lambda: number): string | null {
+  if (!Number.isFinite(lambda)) return `λ must be a number from −${LAMBDA_MAX} to ${LAMBDA_MAX}.`;
+  if (lambda === 0)
+    return 'λ = 0 is not allowed: 0·r = 0 has no inverse, so (λr) q (λr)⁻¹ is not defined.';
+  if (Math.abs(lambda) < LAMBDA_MIN)
+    return `Keep λ at least ${LAMBDA_MIN} away from 0: smaller, λ²|q| prints as 0.`;
+  if (Math.abs(lambda) > LAMBDA_MAX) return `Keep λ between −${LAMBDA_MAX} and ${LAMBDA_MAX}.`;
+  return null;
+}
+
+/** λ: a number in [−3, 3] other than 0, written exactly (`String(x)`), as numberParam does. */
+const lambdaParam: ParamSpec<number> = (() => {
+  const raw = numberParam({ default: 1, min: -LAMBDA_MAX, max: LAMBDA_MAX });
+  return {
+    default: 1,
+    expects: `a number from −${LAMBDA_MAX} to ${LAMBDA_MAX} other than 0 (at least ${LAMBDA_MIN} from 0)`,
+    parse(text) {
+      const v = raw.parse(text);
+      return v !== undefined && lambdaProblem(v) === null ? v : undefined;
+    },
+    format: raw.format,
+  };
+})();
+
 export const schema = {
   theta: thetaParam,
   u: axisParam,
@@ -128,6 +172,7 @@ export const schema = {
   nonpure: boolParam(false),
   s: numberParam({ default: 0.3, min: -S_MAX, max: S_MAX }),
   p: quatParam({ default: quat(1, 1, 1, 1), nonZero: true }),
+  lambda: lambdaParam,
 };
 
 /** The URL's values as the lesson's state (the URL names the non-pure switch `nonpure`). */
@@ -141,6 +186,7 @@ export function fromParams(v: {
   nonpure: boolean;
   s: number;
   p: Quat;
+  lambda: number;
 }): ProofState {
   return {
     theta: v.theta,
@@ -152,6 +198,7 @@ export function fromParams(v: {
     nonPure: v.nonpure,
     s: v.s,
     p: v.p,
+    lambda: v.lambda,
   };
 }
 
@@ -166,6 +213,7 @@ export function toParams(s: ProofState) {
     nonpure: s.nonPure,
     s: s.s,
     p: s.p,
+    lambda: s.lambda,
   };
 }
 
@@ -179,6 +227,7 @@ export const DEFAULT_STATE: ProofState = fromParams({
   nonpure: false,
   s: schema.s.default,
   p: schema.p.default,
+  lambda: schema.lambda.default,
 });
 
 /**
