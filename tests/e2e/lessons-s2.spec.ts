@@ -379,6 +379,55 @@ test.describe('rotation-proof lesson', () => {
     await expect(field).toHaveAttribute('aria-invalid', 'true');
     await expect(page.locator('body')).not.toContainText('NaN');
   });
+
+  test('λr with r⁻¹ gives r q r* and with r* λ² times it (P7); λ = 0 is refused at the field, and the keys step over it', async ({
+    page,
+  }) => {
+    await openLesson(page, 'rotation-proof', {
+      query: 'theta=45&u=0,0,1&q=1,0,0&lambda=2&eq=p7-scale',
+    });
+    const scaled = panel(page, 'p7-scale');
+    await expect(scaled.locator('.eqp-label')).toHaveText('§3.3.4 λq');
+    await expect(scaled.locator('.eqp-check')).toContainText('✓ holds');
+    // q = i turned by 90° about k is j; with r* it is 4j, of length 4.
+    await expect(scaled.locator('.eqp-notes')).toContainText('from length 1.00 to 4.00');
+    const field = page.locator('.rp-lambda .control-number');
+    const range = page.locator('input[name="lambda"]');
+    await expect(field).toHaveValue('2.00');
+    await field.fill('0');
+    await field.press('Enter');
+    const refusal = page.locator('.rp-lambda-error');
+    await expect(refusal).toBeVisible();
+    await expect(refusal).toContainText('λ = 0 is not allowed');
+    await expect(refusal).toContainText('Still using λ = 2.');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(scaled.locator('.eqp-check')).toContainText('✓ holds');
+    await expect(scaled.locator('.eqp-notes')).toContainText('to 4.00');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('lambda=2');
+    // A new value takes the message away.
+    await field.fill('0.05');
+    await expect(refusal).toBeHidden();
+    await field.press('Enter');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('lambda=0.05');
+    // The arrow keys cross 0 without landing on it.
+    await range.focus();
+    await page.keyboard.press('ArrowLeft');
+    await expect(range).toHaveValue('-0.05');
+    await expect(refusal).toContainText('steps over it, to λ = −0.05');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('lambda=-0.05');
+    await page.keyboard.press('ArrowLeft');
+    await expect(refusal).toBeHidden();
+    await expect(range).not.toHaveAttribute('aria-invalid', 'true');
+    await expect(scaled.locator('.eqp-check')).toContainText('✓ holds');
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+
+  test('a link with λ = 0 is ignored with a notice, and λ stays 1', async ({ page }) => {
+    await openLesson(page, 'rotation-proof', { query: 'lambda=0' });
+    await expect(page.locator('.notice-url')).toContainText('Ignored lambda=0');
+    await expect(page.locator('input[name="lambda"]')).toHaveValue('1');
+    await expect(panel(page, 'p7-scale').locator('.eqp-check')).toContainText('✓ holds');
+  });
 });
 
 test.describe('algebra lesson', () => {

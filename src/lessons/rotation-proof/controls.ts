@@ -20,6 +20,7 @@ import { COLORS } from './scene';
 import {
   AXIS_PRESETS,
   CASES,
+  LAMBDA_MAX,
   Q_MAX,
   Q_MIN,
   STEP_COUNTS,
@@ -28,6 +29,7 @@ import {
   axisFromAngles,
   CASE_NOTES,
   caseNote,
+  lambdaProblem,
   turnOf,
   type ProofCase,
   type ProofState,
@@ -371,6 +373,93 @@ export function createProofControls(
     show,
     stop: () => {
       stop();
+    },
+  };
+}
+
+export interface LambdaControl {
+  readonly element: HTMLElement;
+  /** Shows λ (from the URL or elsewhere) without calling `set`. */
+  show(lambda: number): void;
+  /** The refusal on screen, or null. */
+  readonly message: string | null;
+}
+
+/** λ as the messages say it: its own digits (up to 6), with a true minus sign. */
+const lambdaText = (v: number): string => String(Number(v.toPrecision(6))).replace(/^-/, '−');
+
+/** The slider's step: 0 is the only value on it that λ may not take. */
+const LAMBDA_STEP = 0.05;
+
+/**
+ * λ for the P7 panel: a slider from −3 to 3 with its number field. λ = 0 is refused with a
+ * message under the field and the last λ kept: a drag or an arrow key that lands on 0 steps over
+ * it to ±0.05 (so the keys can still cross from positive to negative), a typed 0 (or any λ
+ * closer to 0 than the URL takes) keeps the λ in use. The panel never sees 0, so never NaN.
+ */
+export function createLambdaControl(
+  initial: number,
+  options: { readonly get: () => number; readonly set: (lambda: number) => void },
+): LambdaControl {
+  const slider = createSlider({
+    label: 'λ, the real number that scales r',
+    min: -LAMBDA_MAX,
+    max: LAMBDA_MAX,
+    step: LAMBDA_STEP,
+    value: initial,
+    name: 'lambda',
+    onInput: (value) => {
+      const problem = lambdaProblem(value);
+      if (problem === null) {
+        refuse(null);
+        options.set(value);
+        return;
+      }
+      const before = options.get();
+      // From the range itself (drag or keys): past 0, on the side it was heading to.
+      if (value === 0 && document.activeElement === slider.input) {
+        const over = before > 0 ? -LAMBDA_STEP : LAMBDA_STEP;
+        refuse(`${problem} The slider steps over it, to λ = ${lambdaText(over)}.`);
+        slider.set(over);
+        options.set(over);
+        return;
+      }
+      refuse(`${problem} Still using λ = ${lambdaText(before)}.`);
+      slider.set(before);
+    },
+  });
+  slider.element.classList.add('rp-lambda');
+  const field = slider.element.querySelector<HTMLInputElement>('.control-number');
+  const error = document.createElement('p');
+  error.className = 'control-error rp-lambda-error';
+  error.id = uniqueId('rp-lambda-error');
+  error.setAttribute('role', 'alert');
+  error.hidden = true;
+  slider.element.append(error);
+  let message: string | null = null;
+  function refuse(text: string | null): void {
+    message = text;
+    setText(error, text ?? '');
+    setHidden(error, text === null);
+    for (const input of [slider.input, field]) {
+      if (!input) continue;
+      if (text) {
+        setAttr(input, 'aria-invalid', 'true');
+        setAttr(input, 'aria-describedby', error.id);
+      } else if (input.getAttribute('aria-describedby') === error.id) {
+        input.removeAttribute('aria-invalid');
+        input.removeAttribute('aria-describedby');
+      }
+    }
+  }
+  // Typing a new value takes the refusal away; the slider's own message (not a number, beyond
+  // the slider) is its own.
+  field?.addEventListener('input', () => refuse(null));
+  return {
+    element: slider.element,
+    show: (lambda) => slider.set(lambda),
+    get message() {
+      return message;
     },
   };
 }

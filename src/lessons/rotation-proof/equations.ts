@@ -2,13 +2,15 @@
  * The rotation-proof lesson's panels (§2.2): Thm 2.2.1 on r, Thm 2.2.2 on the figure's vector, and
  * one panel per case of the proof. Each case panel computes r q r* with the math module and
  * compares it with the proof's own closed form; the typos of cases 2 and 3 (ERRATA.md "Typos") are
- * shown corrected, with the printed wording one switch away.
+ * shown corrected, with the printed wording one switch away. One more panel scales r by λ (erratum
+ * P7): with r⁻¹ the rotation forgives any λ ≠ 0, with r* it is stretched by λ².
  */
 import {
   checkResidual,
   formatPlain,
   num,
   pureTex,
+  quatDistance,
   quatTex,
   thm221,
   vecDistance,
@@ -17,17 +19,21 @@ import {
 import {
   add3,
   applyMatrix,
+  conjugate,
   cross,
   dot3,
+  inverse,
   length,
   multiply,
+  normSquared,
   pure,
   rotateVector,
+  scale,
   scale3,
   toMatrix,
   vectorPart,
 } from '../../math';
-import type { Vec3 } from '../../math';
+import type { Quat, Vec3 } from '../../math';
 import { applyR, caseVector, decompose, rad, rodrigues, rotor, type ProofState } from './state';
 
 const T = String.raw;
@@ -258,6 +264,127 @@ export function measuredTurn(s: ProofState): number | null {
   return angle < 0 ? angle + 2 * Math.PI : angle;
 }
 
+/** The products of the P7 panel, each by the math module's own products. */
+export interface ScaledSandwiches {
+  /** λr, and its inverse (λr)⁻¹ = (λr)* / |λr|². */
+  readonly lr: Quat;
+  readonly lrInverse: Quat;
+  /** (λr) q (λr)⁻¹: the same for every λ ≠ 0. */
+  readonly byInverse: Quat;
+  /** (λr) q (λr)*: λ² times r q r*. */
+  readonly byConjugate: Quat;
+  /** r q r⁻¹ and r q r*, for the unscaled r (equal when |r| = 1). */
+  readonly rqrInverse: Quat;
+  readonly rqrConjugate: Quat;
+}
+
+/** The two sandwiches of the pure quaternion v by λr, with r⁻¹ and with r*. */
+export function scaledSandwiches(r: Quat, v: Vec3, lambda: number): ScaledSandwiches {
+  const q = pure(v);
+  const lr = scale(r, lambda);
+  const lrInverse = inverse(lr);
+  return {
+    lr,
+    lrInverse,
+    byInverse: multiply(multiply(lr, q), lrInverse),
+    byConjugate: multiply(multiply(lr, q), conjugate(lr)),
+    rqrInverse: multiply(multiply(r, q), inverse(r)),
+    rqrConjugate: multiply(multiply(r, q), conjugate(r)),
+  };
+}
+
+const quatScale = (...qs: readonly Quat[]): number =>
+  Math.max(0, ...qs.flatMap((q) => [Math.abs(q.w), Math.abs(q.x), Math.abs(q.y), Math.abs(q.z)]));
+
+const sameQuat = (a: Quat, b: Quat): boolean =>
+  a.w === b.w && a.x === b.x && a.y === b.y && a.z === b.z;
+const sameVec = (a: Vec3, b: Vec3): boolean => a.x === b.x && a.y === b.y && a.z === b.z;
+
+let lastScaled: { r: Quat; v: Vec3; lambda: number; neg: boolean; view: EquationView } | null =
+  null;
+
+/**
+ * Erratum P7 on the figure's r and q: λr with r⁻¹ gives r q r* for every λ ≠ 0, while with r* it
+ * gives λ² r q r*, stretched by |λr|², which is a rotation only when |λr| = 1. The check is the
+ * r⁻¹ identity (with the r* line's λ² alongside, both true). Rebuilt only when r, q or λ change
+ * (the same view is returned until then): a step of another slider, or the proof's walk, costs
+ * nothing here.
+ */
+export function scaledView(s: ProofState): EquationView {
+  const r = rotor(s);
+  const v = caseVector(s).vector;
+  const c = lastScaled;
+  if (c && c.lambda === s.lambda && c.neg === s.neg && sameQuat(c.r, r) && sameVec(c.v, v))
+    return c.view;
+  const view = buildScaledView(r, v, s.lambda, s.neg);
+  lastScaled = { r, v, lambda: s.lambda, neg: s.neg, view };
+  return view;
+}
+
+function buildScaledView(r: Quat, v: Vec3, lambda: number, neg: boolean): EquationView {
+  const p = scaledSandwiches(r, v, lambda);
+  const r2 = normSquared(r);
+  const lr2 = normSquared(p.lr);
+  // |r| = 1 up to rounding (always, unless u has a scalar part): then r⁻¹ = r*.
+  const unit = Math.abs(r2 - 1) < 1e-12;
+  const qLength = length(v);
+  const conjLength = length(vectorPart(p.byConjugate));
+  const l2 = lambda * lambda;
+  const size = Math.max(1, quatScale(p.byConjugate, p.byInverse, p.rqrConjugate), lr2 * qLength);
+  const residual = Math.max(
+    quatDistance(p.byInverse, p.rqrInverse),
+    quatDistance(p.byConjugate, scale(p.rqrConjugate, l2)),
+    unit ? quatDistance(p.byInverse, p.rqrConjugate) : 0,
+    Math.abs(conjLength - lr2 * qLength),
+  );
+  const sandwich = (tail: string): string =>
+    T`(\lambda\mathbf{r})\,\mathbf{q}\,(\lambda\mathbf{r})^{${tail}}`;
+  const byInv = sandwich('-1');
+  const byConj = sandwich('*');
+  const rqrInv = T`\mathbf{r}\mathbf{q}\mathbf{r}^{-1}`;
+  const rqr = T`\mathbf{r}\mathbf{q}\mathbf{r}^*`;
+  const symbolic = T`\begin{aligned} (\lambda\mathbf{r})^{-1} &= \lambda^{-1}\mathbf{r}^{-1}, \quad (\lambda\mathbf{r})^* = \lambda\,\mathbf{r}^* \\ ${byInv} &= \lambda\lambda^{-1}\,${rqrInv} = ${unit ? rqr : rqrInv} \\ ${byConj} &= \lambda^2\,${rqr} \\ |${byConj}| &= |\lambda\mathbf{r}|^2\,|\mathbf{q}| \end{aligned}`;
+  // One relation a row, so that a phone fits it; with |r| ≠ 1, r q r⁻¹ and r q r* differ.
+  const rows = [
+    T`\lambda &= ${num(lambda)}, \quad |\lambda\mathbf{r}| = ${num(Math.sqrt(lr2))}, \quad |\mathbf{q}| = ${num(qLength)}`,
+    T`\lambda\mathbf{r} &= ${quatTex(p.lr)}`,
+    T`(\lambda\mathbf{r})^{-1} &= ${quatTex(p.lrInverse)}`,
+    T`\mathbf{q} &= ${pureTex(v)}`,
+    T`${byInv} &= ${pureTex(vectorPart(p.byInverse))}`,
+    ...(unit
+      ? [T`${rqr} &= ${pureTex(vectorPart(p.rqrConjugate))}`]
+      : [
+          T`${rqrInv} &= ${pureTex(vectorPart(p.rqrInverse))}`,
+          T`${rqr} &= ${pureTex(vectorPart(p.rqrConjugate))}`,
+        ]),
+    T`${byConj} &= ${pureTex(vectorPart(p.byConjugate))}`,
+    T`\lambda^2\,${rqr} &= ${pureTex(scale3(vectorPart(p.rqrConjugate), l2))}`,
+    T`|${byConj}| &= |\lambda\mathbf{r}|^2\,|\mathbf{q}| = ${num(conjLength)}`,
+  ];
+  const notes = [
+    neg
+      ? 'λ scales the figure’s −r (Use −r is on), in this panel only: λ = −1 gives back r. The figure and the other panels keep the unit −r.'
+      : 'λ scales the figure’s r in this panel only: the figure and the other panels keep the unit r.',
+    Math.abs(Math.sqrt(lr2) - 1) < 1e-12
+      ? `|λr| = 1: r⁻¹ = r*, so both sandwiches are the rotation. These λ = ±1 give the paper’s two quaternions, r and −r.`
+      : `|λr| = ${formatPlain(Math.sqrt(lr2))}: with r⁻¹ the λ and 1/λ cancel and q turns as r q r* turns it; with r* the λ stays twice, and q is stretched from length ${formatPlain(qLength)} to ${formatPlain(conjLength)} (|λr|² = ${formatPlain(lr2)} times), so it is no rotation.`,
+    'Erratum P7: “only q and −q represent a rotation” is true of unit quaternions, with q v q*; with q v q⁻¹ any λq, λ ≠ 0, gives the same rotation.',
+  ];
+  if (!unit)
+    notes.push(
+      `u is not pure, so |r|² = ${formatPlain(r2, 4)} ≠ 1 and r⁻¹ ≠ r*: the r⁻¹ sandwich still forgives any λ, but r q r* is stretched by |r|² too.`,
+    );
+  return {
+    id: 'p7-scale',
+    label: '§3.3.4 λq',
+    title: 'λr with r⁻¹, and with r*',
+    symbolic,
+    substituted: T`\begin{aligned} ${rows.join(T` \\ `)} \end{aligned}`,
+    check: checkResidual(residual, size),
+    notes,
+  };
+}
+
 /** Every panel, in the paper's order. */
 export const panels = (s: ProofState): EquationView[] => [
   polarView(s),
@@ -266,4 +393,5 @@ export const panels = (s: ProofState): EquationView[] => [
   case1View(s),
   case2View(s),
   case3View(s),
+  scaledView(s),
 ];

@@ -10,7 +10,7 @@ import { mountLessonText } from '../../ui/lesson-text';
 import { mountPanelDeck } from '../../ui/panel-deck';
 import { createQuatField } from '../../ui/quat-field';
 import type { LessonContext, MountedLesson } from '../types';
-import { createProofControls, type KeepSlider } from './controls';
+import { createLambdaControl, createProofControls, type KeepSlider } from './controls';
 import { createCoverPlot } from './cover';
 import { theoremView } from './equations';
 import { parts } from './parts';
@@ -51,6 +51,12 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     onChange: (p) => set({ ...state, p }),
   });
   text.controls('polar').append(polarField.element);
+  // λ for the panel on λr (erratum P7), beside it in the reading column.
+  const lambda = createLambdaControl(state.lambda, {
+    get: () => state.lambda,
+    set: (value) => set({ ...state, lambda: value }),
+  });
+  text.controls('scale').append(lambda.element);
   const cover = createCoverPlot(text.figure('cover'));
 
   const controls = createProofControls(state, {
@@ -88,6 +94,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     step.update(state);
     key?.update(state);
     controls.show(state, keep);
+    lambda.show(state.lambda);
     readout.update(state);
     cover.update(state);
   }
@@ -108,6 +115,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       step.dispose();
       key?.dispose();
       polarField.dispose();
+      lambda.element.remove();
       scene.dispose();
       controls.element.remove();
       controls.walk.remove();

@@ -1,5 +1,17 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { dot3, fromAxisAngle, length, rotateVector, vec3 } from '../../../src/math';
+import { checkResidual, quatDistance } from '../../../src/equations';
+import {
+  dot3,
+  fromAxisAngle,
+  length,
+  pure,
+  rotateVector,
+  scale,
+  vec3,
+  vectorPart,
+} from '../../../src/math';
+import { unitVec, vec } from '../../equations/arb';
 import { readParams } from '../../../src/ui/url-state';
 import {
   DEFAULT_STATE,
@@ -9,6 +21,7 @@ import {
   caseNote,
   caseVector,
   decompose,
+  lambdaProblem,
   measuredTurnDegrees,
   rotor,
   schema,
@@ -23,6 +36,8 @@ import {
   measuredTurn,
   panels,
   polarView,
+  scaledSandwiches,
+  scaledView,
   theoremView,
 } from '../../../src/lessons/rotation-proof/equations';
 
@@ -201,5 +216,127 @@ describe('rotation-proof panels', () => {
     for (const c of ['1', '2', '3'] as const)
       for (const view of panels({ ...s, case: c }))
         expect(view.substituted).not.toMatch(/NaN|Infinity/);
+  });
+});
+
+describe('λ, the scale of r (erratum P7)', () => {
+  const read = (query: string) => readParams(schema, new URLSearchParams(query));
+
+  it('reads λ from the link as the number it says, and writes it back as the same text', () => {
+    for (const text of ['2', '-0.35', '0.01', '3', '-3', '1e-2', '0.1']) {
+      const { values, invalid } = read(`lambda=${text}`);
+      expect(invalid, text).toEqual([]);
+      expect(values.lambda, text).toBe(Number(text));
+      expect(schema.lambda.format(values.lambda), text).toBe(String(Number(text)));
+    }
+    expect(read('').values.lambda).toBe(1);
+    expect(DEFAULT_STATE.lambda).toBe(1);
+  });
+
+  it('refuses λ = 0, a λ too close to 0, one beyond ±3 and text that is not a number, naming what it expects', () => {
+    for (const text of [
+      '0',
+      '-0',
+      '0.0',
+      '0.001',
+      '1e-9',
+      '3.5',
+      '-4',
+      'abc',
+      '',
+      'NaN',
+      'Infinity',
+    ]) {
+      const { values, invalid } = read(`lambda=${text}`);
+      expect(values.lambda, text).toBe(1);
+      expect(
+        invalid.map((p) => p.key),
+        text,
+      ).toEqual(['lambda']);
+      expect(invalid[0]!.expects).toMatch(/other than 0/);
+    }
+  });
+
+  it('says at the field why λ = 0 cannot scale r, and takes every λ the link takes', () => {
+    expect(lambdaProblem(0)).toMatch(/λ = 0 is not allowed: 0·r = 0 has no inverse/);
+    expect(lambdaProblem(-0)).toMatch(/not allowed/);
+    expect(lambdaProblem(0.004)).toMatch(/at least 0.01 away from 0/);
+    expect(lambdaProblem(Number.NaN)).toMatch(/must be a number/);
+    expect(lambdaProblem(7)).toMatch(/between −3 and 3/);
+    for (const v of [2, -2, 0.05, -0.05, 1, -1, 3]) expect(lambdaProblem(v), String(v)).toBeNull();
+  });
+
+  it('leaves the figure’s r unit: only the λ panel scales it', () => {
+    const s = state({ lambda: 2.5 });
+    expect(rotor(s)).toBeQuat(rotor(DEFAULT_STATE));
+    expect(scaledSandwiches(rotor(s), s.q, 2.5).lr).toBeQuat(scale(rotor(s), 2.5));
+    // With −r, λ multiplies −r: λ = −1 gives back r.
+    const negR = rotor(state({ neg: true }));
+    expect(scaledSandwiches(negR, s.q, -1).lr).toBeQuat(rotor(DEFAULT_STATE));
+    for (const view of panels(s).filter((v) => v.id !== 'p7-scale'))
+      expect(view, view.id).toEqual(panels(DEFAULT_STATE).find((v) => v.id === view.id));
+  });
+
+  it('gives (λr) q (λr)⁻¹ = r q r* for any λ ≠ 0, θ, axis and q: the panel’s check holds', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: -3, max: 3, noNaN: true }).filter((v) => lambdaProblem(v) === null),
+        fc.double({ min: 0, max: 180, noNaN: true }),
+        unitVec(),
+        vec(3),
+        fc.boolean(),
+        (lambda, theta, u, q, neg) => {
+          const s = state({ lambda, theta, u, q, neg, case: '3' });
+          const view = scaledView(s);
+          expect(view.check.status).toBe('holds');
+          const p = scaledSandwiches(rotor(s), q, lambda);
+          expect(p.byInverse).toBeQuat(pure(applyR(rotor(s), q)), 1e-9);
+          expect(view.substituted).not.toMatch(/NaN|Infinity/);
+        },
+      ),
+      { numRuns: 200 },
+    );
+  });
+
+  it('gives (λr) q (λr)* = λ² r q r*, so a panel checked with r* in place of r⁻¹ would fail at λ = 2', () => {
+    const s = state({ theta: 45, u: vec3(0, 0, 1), q: vec3(1, 0, 0), lambda: 2 });
+    const r = rotor(s);
+    const p = scaledSandwiches(r, s.q, 2);
+    const rqr = pure(applyR(r, s.q));
+    // The r* sandwich: 4 times the rotated q, of length 4 and not 1, so it misses r q r* by 3.
+    expect(p.byConjugate).toBeQuat(scale(rqr, 4), 1e-12);
+    expect(length(vectorPart(p.byConjugate))).toBeCloseTo(4, 12);
+    expect(checkResidual(quatDistance(p.byConjugate, rqr)).status).toBe('fails');
+    expect(quatDistance(p.byConjugate, rqr)).toBeCloseTo(3, 12);
+    // The r⁻¹ sandwich is r q r* itself.
+    expect(checkResidual(quatDistance(p.byInverse, rqr)).status).toBe('holds');
+    const view = scaledView(s);
+    expect(view.check.status).toBe('holds');
+    expect(view.substituted).toContain('|\\lambda\\mathbf{r}|^2\\,|\\mathbf{q}| = 4.00');
+    expect(view.notes?.join(' ')).toMatch(/stretched from length 1\.00 to 4\.00 .* no rotation/);
+  });
+
+  it('says both sandwiches rotate when |λr| = 1, as λ = ±1 are the paper’s r and −r', () => {
+    for (const lambda of [1, -1]) {
+      const view = scaledView(state({ lambda }));
+      expect(view.check.status).toBe('holds');
+      expect(view.notes?.join(' '), String(lambda)).toMatch(/\|λr\| = 1: r⁻¹ = r\*/);
+    }
+  });
+
+  it('keeps the r⁻¹ identity when u is not pure, and says that r⁻¹ ≠ r* there', () => {
+    const view = scaledView(state({ nonPure: true, s: 0.4, theta: 40, lambda: 2 }));
+    expect(view.check.status).toBe('holds');
+    expect(view.substituted).toContain('\\mathbf{r}\\mathbf{q}\\mathbf{r}^{-1} &=');
+    expect(view.notes?.join(' ')).toMatch(/r⁻¹ ≠ r\*/);
+  });
+
+  it('builds the λ panel again only when r, q or λ change', () => {
+    const s = state({ lambda: 2 });
+    const view = scaledView(s);
+    expect(scaledView({ ...s, step: 2 })).toBe(view);
+    expect(scaledView({ ...s, p: { w: 2, x: 0, y: 0, z: 0 } })).toBe(view);
+    expect(scaledView({ ...s, lambda: 2.05 })).not.toBe(view);
+    expect(scaledView({ ...s, theta: s.theta + 1 })).not.toBe(scaledView(s));
   });
 });
