@@ -76,6 +76,7 @@ export const PANEL_LABELS = {
   's32-recover': '§3.2 inverse',
   's33-inverse': '§3.3.1 R⁻¹',
   's33-neg': '§3.3.4 −q',
+  'p7-scale': '§3.3.4 λq',
   's41-r': '§4.1 R',
   's41-lock': '§4.1 R, β = π/2',
   's41-quat': '§4.1 q',
@@ -114,6 +115,7 @@ export const LESSON_PARAMS: Readonly<Record<LessonId, Readonly<Record<string, st
     nonpure: '1 to give u a scalar part s',
     s: 'the scalar part of u, from −0.9 to 0.9',
     p: 'quaternion w,x,y,z for the polar form (Thm 2.2.1)',
+    lambda: 'λ, a number from −3 to 3 other than 0, scaling r in the λq panel (P7)',
   },
   'euler-matrices': {
     theta: 'θ in degrees for §3.1 R_x, R_y, R_z',
@@ -408,11 +410,12 @@ export const ERRATA: readonly ErratumEntry[] = [
     printed: T`\text{only } \mathbf{q} \text{ and } -\mathbf{q} \text{ represent a rotation}`,
     correct: T`\text{true of unit quaternions; with } \mathbf{q}\mathbf{v}\mathbf{q}^{-1} \text{ any } \lambda\mathbf{q},\ \lambda \neq 0 \text{, gives the same rotation}`,
     why: 'Scaling q by λ scales q⁻¹ by 1/λ, so the rotation q v q⁻¹ does not change.',
-    // No lesson scales a quaternion by λ: the link shows the unit case, −r turning q as r does.
+    // λ = 2 on the figure's r: the panel's q⁻¹ form gives r q r* (its check holds), while the q*
+    // form beside it gives 4 r q r*, q stretched by λ² = 4, so no rotation.
     link: {
       lesson: 'rotation-proof',
-      params: { theta: '45', u: '0,0,1', q: '1,0,0', neg: '1' },
-      equation: 'thm222',
+      params: { theta: '45', u: '0,0,1', q: '1,0,0', lambda: '2' },
+      equation: 'p7-scale',
     },
   },
   {
