@@ -15,6 +15,7 @@ import {
   uniqueId,
   type Slider,
 } from '../../ui/controls';
+import { markPart } from '../../ui/embed-parts';
 import { setAttr, setHidden, setText } from '../../ui/text';
 import { COLORS } from './scene';
 import {
@@ -328,8 +329,16 @@ export function createProofControls(
   // The walk through the proof: the reading column places it beside its text.
   const walk = document.createElement('div');
   walk.className = 'rp-walk';
-  walk.append(caseRow, casePanel);
-  element.append(thetaRow, axisBox, qBox);
+  walk.append(
+    markPart(caseRow, 'cases', 'The three cases'),
+    markPart(casePanel, 'steps', 'The proof line by line'),
+  );
+  // Each a part that an embed can leave out (`show=`).
+  element.append(
+    markPart(thetaRow, 'theta', 'θ, Play and −r'),
+    markPart(axisBox, 'axis', 'The axis u'),
+    markPart(qBox, 'q', 'q'),
+  );
 
   const show = (state: ProofState, keep?: KeepSlider): void => {
     if (keep !== 'theta') thetaSlider.set(Math.round(state.theta));
