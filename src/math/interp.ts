@@ -5,6 +5,27 @@
 import type { Quat } from './types';
 import { inverse, multiply, normalize, pow } from './quat';
 
+// Local names for slerp's common path: a call through a module constant is shorter bytecode than
+// `Math.acos`, which helps keep slerp under V8's size limit for inlining into its caller.
+const { acos, sqrt } = Math;
+
+/**
+ * `sin x` for `|x| ≤ π/4`, by fdlibm's kernel polynomial (`__kernel_sin`, coefficients S1 to S6),
+ * accurate to < 1 ulp there. It is the polynomial V8's Math.sin evaluates for such `x`, without the
+ * call into C and the range checks: slerp's common path, where `x ≤ π/4` always, calls it once.
+ */
+function sinQuarter(x: number): number {
+  const z = x * x;
+  const r =
+    8.33333333332248946124e-3 +
+    z *
+      (-1.98412698298579493134e-4 +
+        z *
+          (2.75573137070700676789e-6 +
+            z * (-2.50507602534068634195e-8 + z * 1.58969099521155010221e-10)));
+  return x + z * x * (-1.66666666666666324348e-1 + z * r);
+}
+
 /** `sin Ω` of the last {@link arc} call (a module-level slot, so `arc` can return two numbers without allocating). */
 let arcSin = 0;
 
@@ -81,6 +102,59 @@ function sphericalBlend(
  * including `b = ±a`.
  */
 export function slerp(a: Quat, b: Quat, t: number): Quat {
+  const aw = a.w,
+    ax = a.x,
+    ay = a.y,
+    az = a.z;
+  const bw = b.w,
+    bx = b.x,
+    by = b.y,
+    bz = b.z;
+  let d = aw * bw + ax * bx + ay * by + az * bz;
+  // a · b < 0: blend with -b (the same rotation); the sign goes on b's weight, sb.
+  let sb = 1;
+  if (d < 0) {
+    d = -d;
+    sb = -1;
+  }
+  // The common case, 0 < t < 1 and Ω = acos(d) > 0.31 rad (d ≥ 0 after the flip, so Ω ≤ π/2), with
+  // one sine instead of two. h = tΩ/2 ≤ π/4, so s = sin h is the kernel polynomial alone, cos h =
+  // √(1 - s²) has no cancellation (s² ≤ 1/2), and sin tΩ = 2 s cos h, cos tΩ = 1 - 2s². Then
+  // kb = sin tΩ / sin Ω = 2s √((1 - s²) / sin²Ω) (one square root; 1 / sin²Ω does not wait for
+  // the sine) and ka = sin((1-t)Ω) / sin Ω = cos tΩ - d kb. sin²Ω = (1 - d)(1 + d): 1 - d is
+  // exact for d ≥ 1/2, where 1 - d² would cancel. Being a difference, ka has an absolute error of
+  // ~2 ulp(1) as t → 1 rather than a relative one: the result is within ~4e-16 of the exact slerp
+  // (against ~2.5e-16 for the two-sine form), and the Newton step below keeps it unit to ~2e-16.
+  // The blend and the Newton step are blendUnit's, written out: the bytecode of this function
+  // (~450 bytes) must stay under V8's 460-byte limit for inlining into the caller, so everything
+  // else is in slerpGeneral.
+  if (d < 0.95 && t > 0 && t < 1) {
+    const s = sinQuarter(t * 0.5 * acos(d));
+    const s2 = s * s;
+    const q = 1 / ((1 - d) * (d + 1));
+    const kb = 2 * s * sqrt((1 - s2) * q);
+    const ka = 1 - 2 * s2 - d * kb;
+    const kc = sb * kb;
+    const w = ka * aw + kc * bw;
+    const x = ka * ax + kc * bx;
+    const y = ka * ay + kc * by;
+    const z = ka * az + kc * bz;
+    const e = w * w + x * x + y * y + z * z - 1;
+    // |e| < 1e-6, as in blendUnit (false for NaN).
+    if (e * e < 1e-12) {
+      const f = 1 - 0.5 * e;
+      return { w: w * f, x: x * f, y: y * f, z: z * f };
+    }
+  }
+  // Far from unit (the inputs were not unit quaternions), the ends, extrapolation, small arcs.
+  return slerpGeneral(a, b, t);
+}
+
+/**
+ * slerp for everything {@link slerp}'s common path leaves out: `t` outside `(0, 1)` (the exact
+ * ends and extrapolation), small arcs, and inputs that are not unit quaternions.
+ */
+function slerpGeneral(a: Quat, b: Quat, t: number): Quat {
   const aw = a.w;
   const ax = a.x;
   const ay = a.y;
