@@ -12,6 +12,10 @@
  *    lesson's Play button runs, if it has one, or the button `--anim=id:label:seconds` names
  *    (a preset), and the frames per second the worker drew.
  *  - bytes: gzipped bytes transferred by a first visit (fresh browser context, empty cache).
+ *  - load: on a first visit under Lighthouse's mobile network (1.6 Mbps down, 150 ms round trip),
+ *    when the reading column shows its text and when three.js has finished downloading; and, on
+ *    an unthrottled first visit, the longest main-thread task until the figure's first frame
+ *    (its thread time, and its wall time, which a busy machine stretches).
  */
 import { spawnSync } from 'node:child_process';
 import { cpus, loadavg } from 'node:os';
@@ -98,6 +102,62 @@ async function firstVisit(hash) {
   const bytes = (await Promise.all(sizes)).reduce((a, b) => a + b, 0);
   const requests = sizes.length;
   return { page, context, bytes, requests };
+}
+
+/** Lighthouse's mobile network ("slow 4G"): bytes per second, and the round trip in ms. */
+const SLOW_4G = {
+  latency: 150,
+  downloadThroughput: (1638.4 * 1024) / 8,
+  uploadThroughput: (675 * 1024) / 8,
+};
+/** three.js's chunks: its core, and the renderer the render worker loads with its shaders. */
+const THREE_CHUNK = /\/(MeshStandardMaterial|WebGLRenderer|ShaderLib)-[^/]*\.js$/;
+
+/**
+ * A first visit under SLOW_4G: ms from navigation until the reading column has its text (the
+ * lesson's text chunk drawn) and until the last of three.js's chunks has arrived.
+ */
+async function throttledLoad(hash) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await context.newPage();
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Network.enable');
+  await cdp.send('Network.emulateNetworkConditions', { offline: false, ...SLOW_4G });
+  await page.addInitScript((attribute) => {
+    new MutationObserver((_, observer) => {
+      const text = document.querySelector(`[${attribute}]`);
+      if (!text || !text.textContent?.trim()) return;
+      window.__textShown = performance.now();
+      observer.disconnect();
+    }).observe(document, { subtree: true, childList: true, attributes: true });
+  }, 'data-lesson-text');
+  let threeDone = 0;
+  const start = Date.now();
+  page.on('requestfinished', (request) => {
+    if (THREE_CHUNK.test(request.url())) threeDone = Math.max(threeDone, Date.now() - start);
+  });
+  await page.goto(`${base}${hash}`);
+  await page.locator('article[data-ready="true"]').waitFor({ timeout: 60_000 });
+  await page.locator('.lesson-figure .stage[data-frames]').waitFor({ timeout: 60_000 });
+  await page.waitForLoadState('networkidle');
+  // The text's time on the page's clock, from its navigation start.
+  const textShown = await page.evaluate(() => window.__textShown ?? NaN);
+  await context.close();
+  return { textShown, threeDone: threeDone || NaN };
+}
+
+/** The longest main-thread task of an unthrottled first visit, until the figure's first frame. */
+async function longestLoadTask(hash) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await context.newPage();
+  await browser.startTracing(page, { categories: INPUT_CATEGORIES });
+  await page.goto(`${base}${hash}`);
+  await page.locator('article[data-ready="true"]').waitFor({ timeout: 60_000 });
+  await page.locator('.lesson-figure .stage[data-frames]').waitFor({ timeout: 60_000 });
+  const { tasks } = parseTrace(await browser.stopTracing(), 'none');
+  await context.close();
+  const longest = tasks.reduce((a, t) => (t.cpu > a.cpu ? t : a), { cpu: 0, start: 0, end: 0 });
+  return { cpu: longest.cpu, wall: longest.end - longest.start };
 }
 
 /** Runs in the page: the lesson's range sliders, each named by its label, and whether it has a number field. */
@@ -278,6 +338,8 @@ for (const id of ids.filter((x) => !only || only.includes(x))) {
   const query = queries.get(id);
   const { page, context, bytes, requests } = await firstVisit(`#/${id}${query ? `?${query}` : ''}`);
   const row = { page: id, bytes, requests };
+  Object.assign(row, await throttledLoad(`#/${id}${query ? `?${query}` : ''}`));
+  row.longest = await longestLoadTask(`#/${id}${query ? `?${query}` : ''}`);
   const gap = 120;
   // The figure draws in a render worker: start once it has shown its first frame.
   await page
@@ -357,6 +419,9 @@ const header = [
   'page',
   'first visit (gz)',
   'requests',
+  'text shown (slow 4G)',
+  'three.js loaded (slow 4G)',
+  'longest load task ms',
   'anim frame p50 ms',
   'anim frame p95 ms',
   'frames > 20 ms',
@@ -367,6 +432,9 @@ const table = rows.map((r) => [
   r.page,
   `${kb(r.bytes)} KB`,
   String(r.requests),
+  Number.isFinite(r.textShown) ? `${Math.round(r.textShown)} ms` : '–',
+  Number.isFinite(r.threeDone) ? `${Math.round(r.threeDone)} ms` : '–',
+  r.longest ? `${ms(r.longest.cpu)} (wall ${ms(r.longest.wall)})` : '–',
   ms(r.frameP50),
   ms(r.frameP95),
   Number.isFinite(r.framesOver20) ? `${(100 * r.framesOver20).toFixed(1)}%` : '–',
@@ -392,6 +460,9 @@ console.log('');
 print(header, table);
 console.log(
   'anim = while the lesson’s Play button runs, or the button --anim names (– = neither).',
+);
+console.log(
+  'slow 4G = Lighthouse’s mobile network, 1.6 Mbps down and 150 ms round trip: ms from navigation. Longest load task: its thread time, unthrottled, until the figure’s first frame.',
 );
 console.log('');
 console.log(
