@@ -122,21 +122,24 @@ export function createSlider(options: SliderOptions): Slider {
   const writeField = (typed: string): void => {
     if (withField && document.activeElement !== field && field.value !== typed) field.value = typed;
   };
-  // While the range itself is dragged, the field beside it catches up once the drag pauses: a
-  // text field's new value is a layout of its own on every step of the drag.
+  // While the range itself is dragged, or another control moves it (a drag elsewhere, a run of
+  // flight steps), the field beside it catches up once the input pauses: a text field's new
+  // value is a layout of its own on every step. The readout and the thumb follow at once.
   let fieldLater = false;
   let fieldTimer: ReturnType<typeof setTimeout> | undefined;
   const syncFieldLater = (): void => {
     clearTimeout(fieldTimer);
     fieldTimer = setTimeout(() => writeField(minus(plain(current))), FIELD_SETTLE_MS);
   };
-  const set = (value: number): void => {
+  const set = (value: number, later = true): void => {
     current = value;
     const raw = String(value);
     if (input.value !== raw) input.value = raw;
+    fieldLater = later;
     show(value);
+    fieldLater = false;
   };
-  set(options.value);
+  set(options.value, false);
   const report = (value: number): void => {
     current = value;
     show(value);

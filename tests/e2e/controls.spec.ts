@@ -60,3 +60,44 @@ test('slerp’s t moves 0.01 a key press, and 0.001 with Shift', async ({ page }
   expect(await param(page, 't')).toBe('0.341');
   await expect(page.locator('.slerp-t .control-number')).toHaveValue('0.341');
 });
+
+test('a slider that another control moves shows its value at once, and its field catches up when the input pauses', async ({
+  page,
+}) => {
+  await openLesson(page, 'gimbal', { query: 'fly=1' });
+  const gamma = page.locator('.control-slider', {
+    has: page.getByRole('slider', { name: /γ: inner ring/ }),
+  });
+  const field = gamma.getByRole('textbox');
+  const before = await field.inputValue();
+  // Three flight steps in a row, faster than the field's pause: the readout and the thumb follow
+  // each one; the field is written once, after the last.
+  const pitchUp = page.getByRole('button', { name: 'Pitch up (W)' });
+  const [during, after] = await page.evaluate(async () => {
+    const button = [...document.querySelectorAll('button')].find(
+      (b) => b.textContent?.trim() === 'Pitch up (W)',
+    )!;
+    const slider = [...document.querySelectorAll<HTMLElement>('.control-slider')].find((c) =>
+      /γ: inner ring/.test(c.textContent ?? ''),
+    )!;
+    const read = () => ({
+      readout: slider.querySelector('.control-value')!.textContent,
+      range: slider.querySelector<HTMLInputElement>('input[type="range"]')!.value,
+      field: slider.querySelector<HTMLInputElement>('.control-number')!.value,
+    });
+    for (let i = 0; i < 3; i += 1) {
+      button.click();
+      await new Promise((resolve) => setTimeout(resolve, 60));
+    }
+    const during = read();
+    await new Promise((resolve) => setTimeout(resolve, 400));
+    return [during, read()];
+  });
+  await expect(pitchUp).toBeVisible();
+  // The readout already says the new angle; the field still has the old one, then the new.
+  expect(during.field).toBe(before);
+  expect(after.field).not.toBe(before);
+  const number = (text: string | null) => Number.parseFloat(text!.replace('−', '-'));
+  expect(Math.abs(number(during.readout) - number(after.field))).toBeLessThan(0.06);
+  expect(after.readout).toBe(during.readout);
+});
