@@ -520,7 +520,15 @@ function embedTools(entry: LessonEntry, href: () => string): HTMLElement[] {
     className: 'embed-preview',
     attrs: { title: `Preview: ${entry.title}, embedded`, loading: 'lazy' },
   });
-  const previewBox = el('div', { className: 'embed-preview-box' }, preview);
+  // It scrolls when the preview is wider or taller than the column: the keyboard can scroll it too.
+  const previewBox = el(
+    'div',
+    {
+      className: 'embed-preview-box',
+      attrs: { tabindex: '0', role: 'region', 'aria-label': 'Preview of the embed' },
+    },
+    preview,
+  );
   const copyButton = el('button', {
     className: 'control-button',
     text: 'Copy the snippet',

@@ -1,5 +1,5 @@
 /** Embed mode in a course page served from another sub-path of the same host. */
-import { expect, LESSONS, settledHash, test } from './fixtures';
+import { expect, LESSONS, seriousA11yViolations, settledHash, test } from './fixtures';
 
 for (const lesson of LESSONS) {
   test(`embeds ${lesson.id} in a 320 px iframe: scene and controls, no site navigation, no horizontal scroll`, async ({
@@ -240,6 +240,9 @@ for (const lesson of LESSONS) {
       inputs.map((i) => (i as HTMLInputElement).value),
     );
     for (const box of await boxes.all()) await expect(box).toBeChecked();
+    // Every check box is named by its label, in a group named by its legend.
+    expect(await seriousA11yViolations(page, '.embed-panel')).toEqual([]);
+    await expect(page.getByRole('group', { name: 'Panels and controls to show' })).toBeVisible();
     // All checked: no show= at all.
     await expect(page.locator('.embed-code')).not.toHaveValue(/show=/);
 

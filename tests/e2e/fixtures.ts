@@ -72,11 +72,12 @@ export async function openLesson(
 }
 
 /** axe-core violations with impact serious or critical, as readable lines. */
-export async function seriousA11yViolations(page: Page): Promise<string[]> {
+export async function seriousA11yViolations(page: Page, within?: string): Promise<string[]> {
   // label-content-name-mismatch (WCAG 2.5.3) is experimental in axe, so off unless asked for.
-  const results = await new AxeBuilder({ page })
-    .options({ rules: { 'label-content-name-mismatch': { enabled: true } } })
-    .analyze();
+  const builder = new AxeBuilder({ page }).options({
+    rules: { 'label-content-name-mismatch': { enabled: true } },
+  });
+  const results = await (within ? builder.include(within) : builder).analyze();
   return results.violations
     .filter((v) => v.impact === 'serious' || v.impact === 'critical')
     .map(
