@@ -242,7 +242,10 @@ export function mountLessonPage(
         embed,
         reducedMotion,
       });
-      if (!embed) landOnSection(text, url.read(sectionLinkSchema).at, reportInvalid);
+      // An embed has no reading column to land in: it takes `at` from the link it was made
+      // from, and ignores it without a notice.
+      const { at } = url.read(sectionLinkSchema);
+      if (!embed) landOnSection(text, at, reportInvalid);
       else showChosenParts(article, [controls, keyPanels], reportInvalid);
       const unknown = [...parseHash(location.hash).params.entries()]
         .filter(([key]) => !url.knownKeys.has(key))
@@ -289,9 +292,10 @@ export function mountLessonPage(
 const sectionLinkSchema = {
   at: {
     default: '',
-    parse: (raw: string) => (/^[a-z][a-z0-9-]{0,60}$/.test(raw) ? raw : undefined),
+    // As lesson.md writes them: `{#id}` (build/lesson-markdown.ts).
+    parse: (raw: string) => (/^[A-Za-z][\w-]{0,60}$/.test(raw) ? raw : undefined),
     format: (value: string) => value,
-    expects: 'the id of a section of this lesson, such as slerp-matlab-title',
+    expects: 'the id of one of this lesson’s section headings (letters, digits, - and _)',
   } satisfies ParamSpec<string>,
 };
 

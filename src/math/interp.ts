@@ -99,7 +99,7 @@ function sphericalBlend(
  * If `a · b < 0`, `b` is replaced by `-b` (the same rotation) first. `slerp(a, b, 0)` is exactly `a`
  * and `slerp(a, b, 1)` is exactly `±b`. Accurate for tiny arcs (the rotation angle of
  * `slerp(identity, rotZ(θ), t)` is `tθ` to ~1e-16 for θ down to 1e-9 and below) and never NaN,
- * including `b = ±a`.
+ * including `b = ±a`. Throws a RangeError for a `t` that is not a finite number.
  */
 export function slerp(a: Quat, b: Quat, t: number): Quat {
   const aw = a.w,
@@ -126,8 +126,8 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
   // ~2 ulp(1) as t → 1 rather than a relative one: the result is within ~4e-16 of the exact slerp
   // (against ~2.5e-16 for the two-sine form), and the Newton step below keeps it unit to ~2e-16.
   // The blend and the Newton step are blendUnit's, written out: the bytecode of this function
-  // (~450 bytes) must stay under V8's 460-byte limit for inlining into the caller, so everything
-  // else is in slerpGeneral.
+  // (445 bytes under Node 20's V8 11.3) must stay under V8's 460-byte limit for inlining into
+  // the caller (max-inlined-bytecode-size), so everything else is in slerpGeneral.
   if (d < 0.95 && t > 0 && t < 1) {
     const s = sinQuarter(t * 0.5 * acos(d));
     const s2 = s * s;
@@ -155,6 +155,9 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
  * ends and extrapolation), small arcs, and inputs that are not unit quaternions.
  */
 function slerpGeneral(a: Quat, b: Quat, t: number): Quat {
+  // A NaN or infinite t makes every blend NaN, and the retry with normalised inputs below would
+  // retry for ever.
+  if (!Number.isFinite(t)) throw new RangeError(`slerp: t must be a finite number, not ${t}`);
   const aw = a.w;
   const ax = a.x;
   const ay = a.y;
@@ -173,7 +176,7 @@ function slerpGeneral(a: Quat, b: Quat, t: number): Quat {
   }
   if (t === 0) return a;
   if (t === 1) return { w: bw, x: bx, y: by, z: bz };
-  // Small arcs go to a separate function, which keeps this common path small enough to inline.
+  // Small arcs go to a separate function of their own.
   if (!(d < 0.95)) return slerpSmallArc(a, b, aw, ax, ay, az, bw, bx, by, bz, t);
   // Ω > 0.31 rad: acos is within 1.1e-16 / sin Ω ≤ 3.6e-16 of Ω here. An error in √(1 - d²)
   // scales ka and kb alike, and blendUnit removes any common scale.

@@ -5,7 +5,10 @@
 import { displayDecimals, keyStep, parseTyped, stepBy } from './slider-model';
 import { setAttr, setText } from './text';
 
-/** How long a dragged slider rests before its number field shows the new value, in ms. */
+/**
+ * How long a slider's input rests (a drag of it, or of a control that moves it) before its number
+ * field shows the new value, in ms.
+ */
 const FIELD_SETTLE_MS = 200;
 
 let uid = 0;
@@ -44,7 +47,11 @@ export interface SliderOptions {
 export interface Slider {
   readonly element: HTMLElement;
   readonly input: HTMLInputElement;
-  /** Sets the value without calling onInput (for state coming from elsewhere). */
+  /**
+   * Sets the value without calling onInput (for state coming from elsewhere). The thumb and the
+   * readout follow at once; the number field once the input rests (FIELD_SETTLE_MS), or when it
+   * is focused.
+   */
   set(value: number): void;
   /** Renames it (a lesson's convention switch renames its angles); its value is kept. */
   setLabel(text: string): void;
@@ -129,7 +136,10 @@ export function createSlider(options: SliderOptions): Slider {
   let fieldTimer: ReturnType<typeof setTimeout> | undefined;
   const syncFieldLater = (): void => {
     clearTimeout(fieldTimer);
-    fieldTimer = setTimeout(() => writeField(minus(plain(current))), FIELD_SETTLE_MS);
+    fieldTimer = setTimeout(() => {
+      fieldTimer = undefined;
+      writeField(minus(plain(current)));
+    }, FIELD_SETTLE_MS);
   };
   const set = (value: number, later = true): void => {
     current = value;
@@ -199,6 +209,13 @@ export function createSlider(options: SliderOptions): Slider {
       clearError();
       field.value = minus(plain(current));
     }
+  });
+  // Focused before a late write came: it shows the value in use, or Enter would commit an old one.
+  field.addEventListener('focus', () => {
+    if (fieldTimer === undefined || !error.hidden) return;
+    clearTimeout(fieldTimer);
+    fieldTimer = undefined;
+    field.value = minus(plain(current));
   });
   field.addEventListener('blur', () => {
     // A refused value stays for the student to fix; an accepted one reads as the slider shows it.

@@ -24,14 +24,17 @@ export function markPart<E extends HTMLElement>(element: E, id: string, label: s
 
 const PART_SELECTOR = '[data-part], .eqp[data-eq]';
 
-/** The parts inside `roots`, in document order, each once. */
+/**
+ * The parts inside `roots`, in document order, each once. A part inside another part goes with
+ * it (the proof line inside the walk's steps), so it is not offered on its own.
+ */
 export function partsOf(roots: readonly ParentNode[]): EmbedPart[] {
   const parts: EmbedPart[] = [];
   const seen = new Set<string>();
   for (const root of roots)
     for (const element of root.querySelectorAll<HTMLElement>(PART_SELECTOR)) {
       const id = element.dataset.part ?? element.dataset.eq ?? '';
-      if (!id || seen.has(id)) continue;
+      if (!id || seen.has(id) || element.parentElement?.closest(PART_SELECTOR)) continue;
       seen.add(id);
       const label =
         element.dataset.partLabel ?? element.querySelector('.eqp-label')?.textContent?.trim() ?? id;
@@ -58,15 +61,22 @@ export function readShow(search: string): { ids: string[]; malformed: string[] }
 }
 
 /**
- * Leaves out every part inside `scope`'s controls and key panels that `ids` does not list, and
- * that holds none that it does. A style rule, not a pass over the elements: a panel that a lesson
- * adds later (a new case, say) follows it too.
+ * The style rule that leaves out every part of an embed's controls and key panels that `ids` does
+ * not list: unless it holds a listed part, or sits inside one (a kept part keeps all of itself).
+ */
+export function leaveOutRule(ids: readonly string[]): string {
+  const listed = ids.flatMap((id) => [`[data-part="${id}"]`, `[data-eq="${id}"]`]).join(', ');
+  const keep = listed ? `:not(${listed}):not(:has(${listed})):not(:is(${listed}) *)` : '';
+  return `.lesson-embed :is(.lesson-controls, .lesson-keypanels) :is(${PART_SELECTOR})${keep} { display: none !important; }`;
+}
+
+/**
+ * Applies {@link leaveOutRule} inside `scope`. A style rule, not a pass over the elements: a panel
+ * that a lesson adds later (a new case, say) follows it too.
  */
 export function leaveOut(scope: HTMLElement, ids: readonly string[]): HTMLStyleElement {
-  const listed = ids.flatMap((id) => [`[data-part="${id}"]`, `[data-eq="${id}"]`]).join(', ');
-  const keep = listed ? `:not(${listed}):not(:has(${listed}))` : '';
   const style = document.createElement('style');
-  style.textContent = `.lesson-embed :is(.lesson-controls, .lesson-keypanels) :is(${PART_SELECTOR})${keep} { display: none !important; }`;
+  style.textContent = leaveOutRule(ids);
   scope.append(style);
   return style;
 }

@@ -56,3 +56,21 @@ export function showNotice(container: HTMLElement, options: NoticeOptions): Noti
   container.append(element);
   return { element, dismiss };
 }
+
+/**
+ * How a lesson read an older or mixed link, in a status line above its controls (`host`) until
+ * the first change: null when the link needed no note. `remove()` takes it away.
+ */
+export function linkNote(
+  host: HTMLElement,
+  text: string | null,
+  className: string,
+): HTMLElement | null {
+  if (!text) return null;
+  const note = document.createElement('p');
+  note.className = `lesson-status ${className}`;
+  note.setAttribute('role', 'status');
+  note.textContent = text;
+  host.prepend(note);
+  return note;
+}

@@ -104,6 +104,13 @@ export function numberParam(options: NumberParamOptions): ParamSpec<number> {
   };
 }
 
+/**
+ * A number param whose absence shows: NaN when the link does not give it, so that a lesson can
+ * tell "not in the link" from "at the default" (a link in another convention's names, say).
+ */
+export const presentNumberParam = (min: number, max: number): ParamSpec<number> =>
+  numberParam({ default: Number.NaN, min, max });
+
 /** A whole number in [min, max]. */
 export function intParam(options: {
   default: number;

@@ -61,29 +61,34 @@ test('slerp’s t moves 0.01 a key press, and 0.001 with Shift', async ({ page }
   await expect(page.locator('.slerp-t .control-number')).toHaveValue('0.341');
 });
 
-test('a slider that another control moves shows its value at once, and its field catches up when the input pauses', async ({
+test('a slider that another control moves shows its value at once, and its field catches up when the input pauses or is focused', async ({
   page,
 }) => {
   await openLesson(page, 'gimbal', { query: 'fly=1' });
-  const gamma = page.locator('.control-slider', {
+  const slider = page.locator('.control-slider', {
     has: page.getByRole('slider', { name: /γ: inner ring/ }),
   });
-  const field = gamma.getByRole('textbox');
-  const before = await field.inputValue();
+  const field = slider.getByRole('textbox');
+  const readout = slider.locator('.control-value');
+  const range = slider.getByRole('slider');
+  const before = {
+    field: await field.inputValue(),
+    readout: await readout.textContent(),
+    range: await range.inputValue(),
+  };
   // Three flight steps in a row, faster than the field's pause: the readout and the thumb follow
   // each one; the field is written once, after the last.
-  const pitchUp = page.getByRole('button', { name: 'Pitch up (W)' });
   const [during, after] = await page.evaluate(async () => {
     const button = [...document.querySelectorAll('button')].find(
       (b) => b.textContent?.trim() === 'Pitch up (W)',
     )!;
-    const slider = [...document.querySelectorAll<HTMLElement>('.control-slider')].find((c) =>
+    const box = [...document.querySelectorAll<HTMLElement>('.control-slider')].find((c) =>
       /γ: inner ring/.test(c.textContent ?? ''),
     )!;
     const read = () => ({
-      readout: slider.querySelector('.control-value')!.textContent,
-      range: slider.querySelector<HTMLInputElement>('input[type="range"]')!.value,
-      field: slider.querySelector<HTMLInputElement>('.control-number')!.value,
+      readout: box.querySelector('.control-value')!.textContent,
+      range: box.querySelector<HTMLInputElement>('input[type="range"]')!.value,
+      field: box.querySelector<HTMLInputElement>('.control-number')!.value,
     });
     for (let i = 0; i < 3; i += 1) {
       button.click();
@@ -93,11 +98,28 @@ test('a slider that another control moves shows its value at once, and its field
     await new Promise((resolve) => setTimeout(resolve, 400));
     return [during, read()];
   });
-  await expect(pitchUp).toBeVisible();
-  // The readout already says the new angle; the field still has the old one, then the new.
-  expect(during.field).toBe(before);
-  expect(after.field).not.toBe(before);
+  expect(during.range).not.toBe(before.range);
+  expect(during.readout).not.toBe(before.readout);
+  expect(during.field).toBe(before.field);
+  expect(after.field).not.toBe(before.field);
   const number = (text: string | null) => Number.parseFloat(text!.replace('−', '-'));
   expect(Math.abs(number(during.readout) - number(after.field))).toBeLessThan(0.06);
-  expect(after.readout).toBe(during.readout);
+  expect(after).toMatchObject({ readout: during.readout, range: during.range });
+
+  // Focused before the pause is over, the field shows the value in use at once.
+  const focused = await page.evaluate(() => {
+    const button = [...document.querySelectorAll('button')].find(
+      (b) => b.textContent?.trim() === 'Pitch up (W)',
+    )!;
+    const box = [...document.querySelectorAll<HTMLElement>('.control-slider')].find((c) =>
+      /γ: inner ring/.test(c.textContent ?? ''),
+    )!;
+    const input = box.querySelector<HTMLInputElement>('.control-number')!;
+    const was = input.value;
+    button.click();
+    input.focus();
+    return { was, now: input.value, readout: box.querySelector('.control-value')!.textContent };
+  });
+  expect(focused.now).not.toBe(focused.was);
+  expect(Math.abs(number(focused.readout) - number(focused.now))).toBeLessThan(0.06);
 });

@@ -271,7 +271,8 @@ for (const lesson of LESSONS) {
 test('an embed with show= keeps the parts it lists, and names the parts it has for one it lacks', async ({
   page,
 }) => {
-  await page.goto(`./?embed=1&show=eq5,t,nope#/slerp`);
+  // An embed made from a link that opened a section (at=) ignores it quietly.
+  await page.goto(`./?embed=1&show=eq5,t,nope#/slerp?at=slerp-matlab-title`);
   await expect(page.locator('article[data-lesson="slerp"]')).toHaveAttribute('data-ready', 'true');
   await expect(page.locator('.eqp[data-eq="eq5"]')).toBeVisible();
   await expect(page.getByRole('slider', { name: 't' })).toBeVisible();
@@ -281,7 +282,31 @@ test('an embed with show= keeps the parts it lists, and names the parts it has f
   await expect(page.locator('.notice-url')).toContainText(
     "Ignored show=nope: expected the ids of this embed's parts, or none: t, trails,",
   );
+  await expect(page.locator('.notice-url')).not.toContainText('at=');
   // The full lesson shows everything again: show= belongs to the embed.
   const open = page.getByRole('link', { name: /open full lesson/i });
   expect(new URL((await open.getAttribute('href'))!).search).toBe('');
+});
+
+test('a part kept by show= keeps what is inside it, and the Embed panel does not offer that on its own', async ({
+  page,
+}) => {
+  await page.goto(`./?embed=1&show=steps#/rotation-proof`);
+  await expect(page.locator('article[data-lesson="rotation-proof"]')).toHaveAttribute(
+    'data-ready',
+    'true',
+  );
+  // The walk's steps, with the proof line in them; the cases and the sliders are left out.
+  await expect(page.locator('[data-part="steps"] .eqp[data-eq]').first()).toBeVisible();
+  await expect(page.locator('[data-part="cases"]')).toBeHidden();
+  await expect(page.locator('[data-part="theta"]')).toBeHidden();
+  await expect(page.locator('.notice-url')).toHaveCount(0);
+
+  await page.goto(`./#/rotation-proof`);
+  await page.getByRole('button', { name: 'Embed' }).click();
+  const boxes = page.locator('.embed-parts input[type="checkbox"]');
+  await expect.poll(() => boxes.count()).toBeGreaterThan(0);
+  const ids = await boxes.evaluateAll((inputs) => inputs.map((i) => (i as HTMLInputElement).value));
+  expect(ids).toContain('steps');
+  expect(ids).not.toContain('proof-step');
 });

@@ -415,6 +415,17 @@ test.describe('rotation-proof lesson', () => {
     await expect(range).toHaveValue('-0.05');
     await expect(refusal).toContainText('steps over it, to λ = −0.05');
     await expect.poll(() => page.evaluate(() => location.hash)).toContain('lambda=-0.05');
+    // A step over 0 is a note on a value in use, not an error.
+    await expect(refusal).toHaveAttribute('role', 'status');
+    await expect(range).not.toHaveAttribute('aria-invalid', 'true');
+    // A drag that stays on the 0 step sends 0 again and again: λ keeps the side it stepped to.
+    for (let i = 0; i < 3; i += 1)
+      await range.evaluate((input: HTMLInputElement) => {
+        input.value = '0';
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+      });
+    await expect(range).toHaveValue('-0.05');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('lambda=-0.05');
     await page.keyboard.press('ArrowLeft');
     await expect(refusal).toBeHidden();
     await expect(range).not.toHaveAttribute('aria-invalid', 'true');

@@ -105,7 +105,6 @@ function linkedView(e: ErratumEntry): EquationView {
   return view;
 }
 
-/** The headings of a lesson's text (## and ###), without their `{#id}`. */
 /** The `##` and `###` headings of a lesson's Markdown: `{ id, title }`, id '' where it has none. */
 function headings(id: LessonId): { id: string; title: string }[] {
   const md = readFileSync(new URL(`../../src/lessons/${id}/lesson.md`, import.meta.url), 'utf8');

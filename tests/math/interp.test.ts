@@ -116,6 +116,13 @@ describe('slerp', () => {
     );
   });
 
+  it('refuses a t that is not a finite number, rather than recursing for ever', () => {
+    const a = fromAxisAngle({ x: 0, y: 0, z: 1 }, 0.3);
+    const b = fromAxisAngle({ x: 1, y: 0, z: 0 }, 1.2);
+    for (const t of [Number.NaN, Infinity, -Infinity])
+      expect(() => slerp(a, b, t)).toThrow(/t must be a finite number/);
+  });
+
   it('never returns NaN for b = a or b = -a', () => {
     fc.assert(
       fc.property(unitQuat(), fraction, (a, t) => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { embedHref, fullLessonHref } from '../../src/app/router';
-import { readShow } from '../../src/ui/embed-parts';
+import { leaveOutRule, readShow } from '../../src/ui/embed-parts';
 
 describe('show=, the parts an embed keeps', () => {
   it('is absent when the query has no show: every part shows', () => {
@@ -29,5 +29,19 @@ describe('show=, the parts an embed keeps', () => {
       'https://host.example/course/q/?embed=1#/slerp?t=0.35',
     );
     expect(fullLessonHref(embedHref(view, { show: ['eq5'], figure: false }))).toBe(view);
+  });
+
+  it('hides the parts not listed, but not one that holds a listed part or sits inside one', () => {
+    const rule = leaveOutRule(['steps', 'eq5']);
+    const selector = rule.slice(0, rule.indexOf('{')).trim();
+    expect(selector).toContain(
+      ':not([data-part="steps"], [data-eq="steps"], [data-part="eq5"], [data-eq="eq5"])',
+    );
+    expect(selector).toContain(':not(:has([data-part="steps"]');
+    expect(selector).toContain(':not(:is([data-part="steps"]');
+    // With nothing listed, every part goes.
+    expect(leaveOutRule([])).toMatch(
+      /:is\(\[data-part\], \.eqp\[data-eq\]\) \{ display: none !important; \}$/,
+    );
   });
 });

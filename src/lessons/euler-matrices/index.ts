@@ -6,6 +6,7 @@
  */
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { mountLessonText } from '../../ui/lesson-text';
+import { linkNote } from '../../ui/notice';
 import type { LessonContext, MountedLesson } from '../types';
 import { setText } from '../../ui/text';
 import {
@@ -131,13 +132,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   // Once the turns have been shown one by one, their frames stay as ghosts at the end too.
   let walked = state.step < STEP_MAX;
   // How an older link's angles were read: shown above the controls until something changes.
-  const linkNote = read.note ? document.createElement('p') : null;
-  if (linkNote) {
-    linkNote.className = 'lesson-status euler-link-note';
-    linkNote.setAttribute('role', 'status');
-    linkNote.textContent = read.note;
-    slots.controls.prepend(linkNote);
-  }
+  const note = linkNote(slots.controls, read.note, 'euler-link-note');
   const model = createModelControls(
     slots.controls,
     state,
@@ -189,7 +184,7 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
       walked = false;
     state = { ...state, ...patch };
     writeUrl(state);
-    linkNote?.remove();
+    note?.remove();
     model.set(state, patch, source);
     for (const view of inline) view.set(state, patch, source);
     render();

@@ -12,7 +12,14 @@
  */
 import { fromAxisAngle, fromEuler, multiply, negate, sequenceAxes } from '../../math';
 import type { EulerSequence, Quat, Vec3 } from '../../math';
-import { boolParam, enumParam, intParam, numberParam, vec3Param } from '../../ui/url-state';
+import {
+  boolParam,
+  enumParam,
+  intParam,
+  numberParam,
+  presentNumberParam,
+  vec3Param,
+} from '../../ui/url-state';
 
 /**
  * The 12 orders the selector offers, as intrinsic sequences: the paper's proper Euler ZXZ (§3.2)
@@ -123,7 +130,7 @@ export const schema = {
  * (`alpha2`, `beta`, `gamma`) for the other Tait–Bryan orders. (`theta2` and `alpha2` because
  * §3.1's own θ and α are `theta` and `alpha`.) A name that is absent reads as NaN.
  */
-const named = () => numberParam({ default: Number.NaN, min: -180, max: 180 });
+const named = () => presentNumberParam(-180, 180);
 export const angleNamesSchema = {
   yaw: named(),
   pitch: named(),

@@ -9,6 +9,7 @@ import { markPart } from '../../ui/embed-parts';
 import { mountEquationPanels } from '../../ui/equation-panel';
 import { controlRow, createButton, createToggle } from '../../ui/controls';
 import { mountLessonText } from '../../ui/lesson-text';
+import { linkNote } from '../../ui/notice';
 import type { LessonContext, MountedLesson } from '../types';
 import { createGimbalControls, degreesText, lockStateOf } from './controls';
 import { RING_SPEED, createLostAxisDemo } from './demo';
@@ -147,19 +148,13 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
   );
 
   // How a link that mixes the two orders' names was read: above the controls until a change.
-  const linkNote = read.note ? document.createElement('p') : null;
-  if (linkNote) {
-    linkNote.className = 'lesson-status gimbal-link-note';
-    linkNote.setAttribute('role', 'status');
-    linkNote.textContent = read.note;
-    slots.controls.prepend(linkNote);
-  }
+  const note = linkNote(slots.controls, read.note, 'gimbal-link-note');
 
   // ---------------------------------------------------------------- one state, every view
   const round = (v: number) => Math.round(v * 100) / 100;
   function update(patch: Partial<GimbalState>, demoAxis?: Vec3, flying = false): void {
     const next = { ...state, ...patch };
-    linkNote?.remove();
+    note?.remove();
     // Slider-sized values in the URL and on screen (the demo produces long decimals).
     state = {
       order: orderOf(next),

@@ -23,7 +23,14 @@ import {
   toEuler,
 } from '../../math';
 import type { EulerAngles, Quat, Vec3 } from '../../math';
-import { boolParam, enumParam, numberParam, type ParamSpec, type Values } from '../../ui/url-state';
+import {
+  boolParam,
+  enumParam,
+  numberParam,
+  presentNumberParam,
+  type ParamSpec,
+  type Values,
+} from '../../ui/url-state';
 
 const angle = (value: number) => numberParam({ default: value, min: -180, max: 180 });
 
@@ -122,7 +129,7 @@ export function fromParams(values: Values<typeof schema>): GimbalState {
   };
 }
 
-const given = () => numberParam({ default: Number.NaN, min: -180, max: 180 });
+const given = () => presentNumberParam(-180, 180);
 /**
  * Which angle names a link gives at all (NaN: absent) and whether it names its order: read beside
  * {@link schema}, whose defaults cannot tell "absent" from "at the default".

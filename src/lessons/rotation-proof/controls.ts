@@ -425,18 +425,35 @@ export function createLambdaControl(
         return;
       }
       const before = options.get();
-      // From the range itself (drag or keys): past 0, on the side it was heading to.
-      if (value === 0 && document.activeElement === slider.input) {
-        const over = before > 0 ? -LAMBDA_STEP : LAMBDA_STEP;
-        refuse(`${problem} The slider steps over it, to λ = ${lambdaText(over)}.`);
+      // From the range itself (drag or keys): past 0, on the side it was heading to. A pointer
+      // still on the 0 step after that sends 0 again: λ stays on the side it stepped to, rather
+      // than flipping sign with every move.
+      if (value === 0 && fromRange) {
+        const over = steppedOver ? before : before > 0 ? -LAMBDA_STEP : LAMBDA_STEP;
+        steppedOver = true;
+        refuse(`${problem} The slider steps over it, to λ = ${lambdaText(over)}.`, false);
         slider.set(over);
-        options.set(over);
+        if (over !== before) options.set(over);
         return;
       }
       refuse(`${problem} Still using λ = ${lambdaText(before)}.`);
       slider.set(before);
     },
   });
+  // Which element the input came from: the range (a drag, a key) or the number field. Captured
+  // here, before the slider's own handlers call onInput; focus would not tell, since clicking a
+  // range does not focus it in every browser.
+  let fromRange = false;
+  let steppedOver = false;
+  for (const type of ['input', 'keydown', 'change'])
+    slider.element.addEventListener(
+      type,
+      (event) => {
+        fromRange = event.target === slider.input;
+        if (!fromRange || Number(slider.input.value) !== 0) steppedOver = false;
+      },
+      true,
+    );
   slider.element.classList.add('rp-lambda');
   const field = slider.element.querySelector<HTMLInputElement>('.control-number');
   const error = document.createElement('p');
@@ -446,14 +463,20 @@ export function createLambdaControl(
   error.hidden = true;
   slider.element.append(error);
   let message: string | null = null;
-  function refuse(text: string | null): void {
+  /**
+   * Shows `text` under the field. `invalid`: a value refused (an alert, and the inputs marked
+   * invalid); otherwise a note on a value that was adjusted and is in use (a status).
+   */
+  function refuse(text: string | null, invalid = true): void {
     message = text;
     setText(error, text ?? '');
     setHidden(error, text === null);
+    setAttr(error, 'role', invalid ? 'alert' : 'status');
     for (const input of [slider.input, field]) {
       if (!input) continue;
       if (text) {
-        setAttr(input, 'aria-invalid', 'true');
+        if (invalid) setAttr(input, 'aria-invalid', 'true');
+        else input.removeAttribute('aria-invalid');
         setAttr(input, 'aria-describedby', error.id);
       } else if (input.getAttribute('aria-describedby') === error.id) {
         input.removeAttribute('aria-invalid');

@@ -338,5 +338,8 @@ describe('λ, the scale of r (erratum P7)', () => {
     expect(scaledView({ ...s, p: { w: 2, x: 0, y: 0, z: 0 } })).toBe(view);
     expect(scaledView({ ...s, lambda: 2.05 })).not.toBe(view);
     expect(scaledView({ ...s, theta: s.theta + 1 })).not.toBe(scaledView(s));
+    const q = { x: s.q.x + 0.5, y: s.q.y, z: s.q.z };
+    expect(scaledView({ ...s, q })).not.toBe(scaledView(s));
+    expect(scaledView({ ...s, neg: !s.neg })).not.toBe(scaledView(s));
   });
 });
