@@ -61,6 +61,44 @@ test('slerp’s t moves 0.01 a key press, and 0.001 with Shift', async ({ page }
   await expect(page.locator('.slerp-t .control-number')).toHaveValue('0.341');
 });
 
+/**
+ * Runs in the page: presses the gimbal's "Pitch up (W)" `clicks` times, `gap` ms apart (focusing
+ * γ's number field right after the last when `focus`), and reads γ's readout, range and field
+ * then and again `settle` ms later.
+ */
+async function flightSteps({
+  clicks,
+  gap,
+  focus,
+  settle,
+}: {
+  clicks: number;
+  gap: number;
+  focus: boolean;
+  settle: number;
+}) {
+  const button = [...document.querySelectorAll('button')].find(
+    (b) => b.textContent?.trim() === 'Pitch up (W)',
+  )!;
+  const box = [...document.querySelectorAll<HTMLElement>('.control-slider')].find((c) =>
+    /γ: inner ring/.test(c.textContent ?? ''),
+  )!;
+  const field = box.querySelector<HTMLInputElement>('.control-number')!;
+  const read = () => ({
+    readout: box.querySelector('.control-value')!.textContent,
+    range: box.querySelector<HTMLInputElement>('input[type="range"]')!.value,
+    field: field.value,
+  });
+  for (let i = 0; i < clicks; i += 1) {
+    button.click();
+    if (i < clicks - 1 || !focus) await new Promise((resolve) => setTimeout(resolve, gap));
+  }
+  if (focus) field.focus();
+  const during = read();
+  await new Promise((resolve) => setTimeout(resolve, settle));
+  return [during, read()] as const;
+}
+
 test('a slider that another control moves shows its value at once, and its field catches up when the input pauses or is focused', async ({
   page,
 }) => {
@@ -68,35 +106,18 @@ test('a slider that another control moves shows its value at once, and its field
   const slider = page.locator('.control-slider', {
     has: page.getByRole('slider', { name: /γ: inner ring/ }),
   });
-  const field = slider.getByRole('textbox');
-  const readout = slider.locator('.control-value');
-  const range = slider.getByRole('slider');
   const before = {
-    field: await field.inputValue(),
-    readout: await readout.textContent(),
-    range: await range.inputValue(),
+    field: await slider.getByRole('textbox').inputValue(),
+    readout: await slider.locator('.control-value').textContent(),
+    range: await slider.getByRole('slider').inputValue(),
   };
   // Three flight steps in a row, faster than the field's pause: the readout and the thumb follow
   // each one; the field is written once, after the last.
-  const [during, after] = await page.evaluate(async () => {
-    const button = [...document.querySelectorAll('button')].find(
-      (b) => b.textContent?.trim() === 'Pitch up (W)',
-    )!;
-    const box = [...document.querySelectorAll<HTMLElement>('.control-slider')].find((c) =>
-      /γ: inner ring/.test(c.textContent ?? ''),
-    )!;
-    const read = () => ({
-      readout: box.querySelector('.control-value')!.textContent,
-      range: box.querySelector<HTMLInputElement>('input[type="range"]')!.value,
-      field: box.querySelector<HTMLInputElement>('.control-number')!.value,
-    });
-    for (let i = 0; i < 3; i += 1) {
-      button.click();
-      await new Promise((resolve) => setTimeout(resolve, 60));
-    }
-    const during = read();
-    await new Promise((resolve) => setTimeout(resolve, 400));
-    return [during, read()];
+  const [during, after] = await page.evaluate(flightSteps, {
+    clicks: 3,
+    gap: 60,
+    focus: false,
+    settle: 400,
   });
   expect(during.range).not.toBe(before.range);
   expect(during.readout).not.toBe(before.readout);
@@ -107,19 +128,7 @@ test('a slider that another control moves shows its value at once, and its field
   expect(after).toMatchObject({ readout: during.readout, range: during.range });
 
   // Focused before the pause is over, the field shows the value in use at once.
-  const focused = await page.evaluate(() => {
-    const button = [...document.querySelectorAll('button')].find(
-      (b) => b.textContent?.trim() === 'Pitch up (W)',
-    )!;
-    const box = [...document.querySelectorAll<HTMLElement>('.control-slider')].find((c) =>
-      /γ: inner ring/.test(c.textContent ?? ''),
-    )!;
-    const input = box.querySelector<HTMLInputElement>('.control-number')!;
-    const was = input.value;
-    button.click();
-    input.focus();
-    return { was, now: input.value, readout: box.querySelector('.control-value')!.textContent };
-  });
-  expect(focused.now).not.toBe(focused.was);
-  expect(Math.abs(number(focused.readout) - number(focused.now))).toBeLessThan(0.06);
+  const [focused] = await page.evaluate(flightSteps, { clicks: 1, gap: 0, focus: true, settle: 0 });
+  expect(focused.field).not.toBe(after.field);
+  expect(Math.abs(number(focused.readout) - number(focused.field))).toBeLessThan(0.06);
 });
