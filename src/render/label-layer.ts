@@ -104,6 +104,19 @@ interface Anchor {
   cx: number;
   cy: number;
   moved: boolean;
+  /** Where the label's anchor point is drawn: (x, y), or where it was moved inside. */
+  px: number;
+  py: number;
+}
+
+/** A label on screen this frame, for the draw order. */
+interface Shown {
+  readonly object: THREE.Object3D;
+  readonly element: HTMLElement;
+  readonly anchor: Anchor;
+  readonly size: LabelSize | undefined;
+  /** Squared distance from the camera. */
+  depth: number;
 }
 
 /** Whether a label of `size` at `anchor` crosses the edge of a `width` × `height` figure. */
@@ -133,6 +146,7 @@ function keepInside(
     readonly sizes: LabelSizes;
     readonly anchors: WeakMap<HTMLElement, Anchor>;
     readonly at: THREE.Vector3;
+    readonly shown: Shown[];
   },
 ): void {
   if (!object.visible) return;
@@ -144,7 +158,7 @@ function keepInside(
     at.setFromMatrixPosition(object.matrixWorld).applyMatrix4(context.viewProjection);
     let anchor = context.anchors.get(element);
     if (!anchor) {
-      anchor = { x: 0, y: 0, cx: 0.5, cy: 0.5, moved: false };
+      anchor = { x: 0, y: 0, cx: 0.5, cy: 0.5, moved: false, px: 0, py: 0 };
       context.anchors.set(element, anchor);
     }
     anchor.x = ((at.x + 1) * width) / 2;
@@ -152,8 +166,11 @@ function keepInside(
     anchor.cx = label.center?.x ?? 0.5;
     anchor.cy = label.center?.y ?? 0.5;
     anchor.moved = false;
+    anchor.px = anchor.x;
+    anchor.py = anchor.y;
     // Not laid out yet: its size, when it comes, places it again if it needs to move.
     const size = context.sizes.get(element);
+    context.shown.push({ object, element, anchor, size, depth: 0 });
     if (size) {
       const { x, y, cx, cy } = anchor;
       // A label wider than the figure keeps its left edge in view.
@@ -168,12 +185,71 @@ function keepInside(
       // A label inside keeps three.js's own transform: no write, and no style change to apply.
       if (inX !== x || inY !== y) {
         anchor.moved = true;
+        anchor.px = inX;
+        anchor.py = inY;
         element.style.transform = `translate(${-100 * cx}%, ${-100 * cy}%) translate(${inX}px, ${inY}px) rotate(${-(label.rotation2D ?? 0)}rad)`;
       }
     }
   }
   const children = object.children;
   for (let i = 0; i < children.length; i++) keepInside(children[i]!, context);
+}
+
+/** Whether two shown labels' boxes overlap (a label not laid out yet overlaps everything). */
+function overlap(a: Shown, b: Shown): boolean {
+  if (!a.size || !b.size) return true;
+  const ax = a.anchor.px - a.anchor.cx * a.size.width;
+  const ay = a.anchor.py - a.anchor.cy * a.size.height;
+  const bx = b.anchor.px - b.anchor.cx * b.size.width;
+  const by = b.anchor.py - b.anchor.cy * b.size.height;
+  return (
+    ax < bx + b.size.width &&
+    bx < ax + a.size.width &&
+    ay < by + b.size.height &&
+    by < ay + a.size.height
+  );
+}
+
+/** three.js's draw order: the higher renderOrder on top, then the nearer label. */
+const drawsOver = (a: Shown, b: Shown): boolean =>
+  a.object.renderOrder !== b.object.renderOrder
+    ? a.object.renderOrder > b.object.renderOrder
+    : a.depth < b.depth;
+
+/**
+ * Gives the shown labels their z-index: the nearer label draws over the farther one where two
+ * overlap, as three.js's own sort does. Unlike that sort, which rewrites the order whenever two
+ * labels swap depth anywhere in the figure, the order changes only when two labels that overlap
+ * are drawn the wrong way round: a new z-index repaints every label in the layer, and as a model
+ * turns its labels pass each other in depth all the time, almost never where they overlap.
+ */
+function order(shown: Shown[], z: WeakMap<HTMLElement, number>): void {
+  let stale = false;
+  for (let i = 0; !stale && i < shown.length; i++) {
+    const a = shown[i]!;
+    const za = z.get(a.element);
+    if (za === undefined) stale = true;
+    for (let j = i + 1; !stale && j < shown.length; j++) {
+      const b = shown[j]!;
+      const zb = z.get(b.element);
+      if (zb === undefined) stale = true;
+      else if (overlap(a, b) && drawsOver(a, b) !== za! > zb) stale = true;
+    }
+  }
+  if (!stale) return;
+  const sorted = shown
+    .slice()
+    .sort((a, b) =>
+      a.object.renderOrder !== b.object.renderOrder
+        ? b.object.renderOrder - a.object.renderOrder
+        : a.depth - b.depth,
+    );
+  for (let i = 0; i < sorted.length; i++) {
+    const label = sorted[i]!;
+    const value = sorted.length - i;
+    z.set(label.element, value);
+    label.element.style.zIndex = String(value);
+  }
 }
 
 export function createLabelLayer(
@@ -185,6 +261,12 @@ export function createLabelLayer(
   } = {},
 ): LabelLayer {
   const renderer = new CSS2DRenderer();
+  // The draw order is this layer's own (see order): three.js's sort repaints the layer on every
+  // turn that changes which of two labels is nearer, wherever they are.
+  renderer.sortObjects = false;
+  const zIndex = new WeakMap<HTMLElement, number>();
+  const cameraAt = new THREE.Vector3();
+  const labelAt = new THREE.Vector3();
   let width = 0;
   let height = 0;
   // What the labels were last placed for, and the list a check fills, both reused.
@@ -209,6 +291,7 @@ export function createLabelLayer(
     sizes,
     anchors,
     at: new THREE.Vector3(),
+    shown: [] as Shown[],
   };
 
   const capture = (scene: THREE.Scene, camera: THREE.Camera, out: number[]): number => {
@@ -241,7 +324,15 @@ export function createLabelLayer(
       context.viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
       context.width = width;
       context.height = height;
+      context.shown.length = 0;
       keepInside(scene, context);
+      cameraAt.setFromMatrixPosition(camera.matrixWorld);
+      for (const label of context.shown)
+        label.depth = labelAt
+          .setFromMatrixPosition(label.object.matrixWorld)
+          .distanceToSquared(cameraAt);
+      order(context.shown, zIndex);
+      context.shown.length = 0;
       // Taken again after the render, which brought the world matrices up to date.
       placedLength = capture(scene, camera, placed);
     },

@@ -11,17 +11,19 @@ import { createLabelLayer, type LabelSize } from '../../src/render/label-layer';
 /** What CSS2DObject checks before it takes a removed label's element out of the page. */
 class FakeElement {}
 
-/** Just enough of an element for CSS2DRenderer: it counts the writes of `style.transform`. */
-function fakeElement(): HTMLElement & { transforms: number } {
+/** Just enough of an element for CSS2DRenderer: it counts the writes of `style.transform` and `style.zIndex`. */
+function fakeElement(): HTMLElement & { transforms: number; zWrites: number } {
   const target: Record<string, unknown> = {};
   const element = Object.assign(Object.create(FakeElement.prototype) as object, {
     ownerDocument: { defaultView: { Element: FakeElement } },
     transforms: 0,
+    zWrites: 0,
     parentNode: null as { children: unknown[] } | null,
     children: [] as unknown[],
     style: new Proxy(target, {
       set(t, key, value) {
         if (key === 'transform') element.transforms += 1;
+        if (key === 'zIndex') element.zWrites += 1;
         t[key as string] = value;
         return true;
       },
@@ -37,7 +39,7 @@ function fakeElement(): HTMLElement & { transforms: number } {
       element.parentNode = null;
     },
   });
-  return element as unknown as HTMLElement & { transforms: number };
+  return element as unknown as HTMLElement & { transforms: number; zWrites: number };
 }
 
 describe('createLabelLayer', () => {
@@ -210,5 +212,48 @@ describe('createLabelLayer', () => {
     size.width = 100;
     resized.changed(element);
     expect(resized.count).toBe(1);
+  });
+  /** Two labels, `a` in front of `b` (nearer the camera at z = 5), at screen x offsets `ax`, `bx`. */
+  const pair = (ax: number, bx: number) => {
+    const { scene, camera, layer } = setup();
+    const [ea, eb] = [fakeElement(), fakeElement()];
+    const [a, b] = [new CSS2DObject(ea), new CSS2DObject(eb)];
+    a.position.set(ax, 0, 1);
+    b.position.set(bx, 0, -1);
+    scene.add(a, b);
+    scene.updateMatrixWorld();
+    return { scene, camera, layer, a, b, ea, eb };
+  };
+  const z = (element: HTMLElement): number => Number(element.style.zIndex);
+
+  it('draws the nearer of two overlapping labels on top, and swaps them when they swap depth', () => {
+    const { scene, camera, layer, a, ea, eb } = pair(0, 0.05);
+    layer.render(scene, camera);
+    expect(z(ea)).toBeGreaterThan(z(eb));
+    a.position.z = -2;
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect(z(eb)).toBeGreaterThan(z(ea));
+  });
+
+  it('leaves the draw order alone when two labels apart on screen swap depth', () => {
+    const { scene, camera, layer, a, ea, eb } = pair(-1.2, 1.2);
+    layer.render(scene, camera);
+    const writes = ea.zWrites + eb.zWrites;
+    const before = [z(ea), z(eb)];
+    a.position.z = -2;
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    // Moved, so placed again, but with no new z-index: a new one would repaint the layer.
+    expect(ea.transforms).toBe(2);
+    expect(ea.zWrites + eb.zWrites).toBe(writes);
+    expect([z(ea), z(eb)]).toEqual(before);
+  });
+
+  it('orders by renderOrder before depth, as three.js does', () => {
+    const { scene, camera, layer, b, ea, eb } = pair(0, 0.05);
+    b.renderOrder = 1;
+    layer.render(scene, camera);
+    expect(z(eb)).toBeGreaterThan(z(ea));
   });
 });
