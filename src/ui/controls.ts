@@ -3,6 +3,7 @@
  * its value and unit, a toggle button with aria-pressed, a plain button and a select.
  */
 import { displayDecimals, keyStep, parseTyped, stepBy } from './slider-model';
+import { atDeadline } from './rest';
 import { setAttr, setText } from './text';
 
 /**
@@ -10,6 +11,28 @@ import { setAttr, setText } from './text';
  * field shows the new value, in ms.
  */
 const FIELD_SETTLE_MS = 200;
+
+/**
+ * The number fields still to be written, and when a slider last moved. Every field waits for the
+ * same pause, with one timer for the page: a timer set and cleared on every step of a drag, for
+ * each slider a lesson sets, cost more than the field writes it put off.
+ */
+const lateFields = new Set<() => void>();
+let lastMove = 0;
+let cancelLate: (() => void) | null = null;
+function writeLater(write: () => void): void {
+  lateFields.add(write);
+  lastMove = performance.now();
+  cancelLate ??= atDeadline(
+    () => lastMove + FIELD_SETTLE_MS,
+    () => {
+      cancelLate = null;
+      const writes = [...lateFields];
+      lateFields.clear();
+      for (const w of writes) w();
+    },
+  );
+}
 
 let uid = 0;
 /** A document-unique id for label/description wiring. */
@@ -122,7 +145,7 @@ export function createSlider(options: SliderOptions): Slider {
       if (output.classList.contains('control-value-same') !== same)
         output.classList.toggle('control-value-same', same);
     }
-    if (fieldLater) syncFieldLater();
+    if (fieldLater) syncFieldLater(typed);
     else writeField(typed);
   };
   // Never under the student's hands: a field being typed in keeps what was typed.
@@ -133,13 +156,11 @@ export function createSlider(options: SliderOptions): Slider {
   // flight steps), the field beside it catches up once the input pauses: a text field's new
   // value is a layout of its own on every step. The readout and the thumb follow at once.
   let fieldLater = false;
-  let fieldTimer: ReturnType<typeof setTimeout> | undefined;
-  const syncFieldLater = (): void => {
-    clearTimeout(fieldTimer);
-    fieldTimer = setTimeout(() => {
-      fieldTimer = undefined;
-      writeField(minus(plain(current)));
-    }, FIELD_SETTLE_MS);
+  const late = (): void => writeField(minus(plain(current)));
+  const syncFieldLater = (typed: string): void => {
+    // Lessons set every slider on every change: one that did not move has nothing to catch up.
+    if (!lateFields.has(late) && (!withField || field.value === typed)) return;
+    writeLater(late);
   };
   const set = (value: number, later = true): void => {
     current = value;
@@ -212,9 +233,8 @@ export function createSlider(options: SliderOptions): Slider {
   });
   // Focused before a late write came: it shows the value in use, or Enter would commit an old one.
   field.addEventListener('focus', () => {
-    if (fieldTimer === undefined || !error.hidden) return;
-    clearTimeout(fieldTimer);
-    fieldTimer = undefined;
+    if (!lateFields.has(late) || !error.hidden) return;
+    lateFields.delete(late);
     field.value = minus(plain(current));
   });
   field.addEventListener('blur', () => {
