@@ -393,14 +393,26 @@ test.describe('lesson gimbal', () => {
     page,
   }) => {
     await openLesson(page, 'gimbal', { query: 'alpha=20&beta=30&gamma=40' });
-    const meter = page.locator('#gimbal-lock-meter');
-    expect(await meter.evaluate((m) => (m as HTMLMeterElement).value)).toBeCloseTo(60, 9);
+    const meter = page.getByRole('meter', { name: 'Distance from gimbal lock' });
+    const reading = async () => Number(await meter.getAttribute('aria-valuenow'));
+    // The share of the bar that is filled, read from the pixels of its canvas.
+    const filled = () =>
+      meter.locator('canvas').evaluate((canvas: HTMLCanvasElement) => {
+        const row = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, 1).data;
+        let n = 0;
+        for (let i = 3; i < row.length; i += 4) if (row[i]! > 0) n += 1;
+        return n / canvas.width;
+      });
+    expect(await reading()).toBeCloseTo(60, 9);
+    await expect(meter).toHaveAttribute('aria-valuetext', '60°');
+    expect(await filled()).toBeCloseTo(60 / 90, 2);
     const lock = page.getByRole('button', { name: 'Lock: β = 90°' });
     await lock.click();
     await expect(lock).toHaveAttribute('aria-pressed', 'true');
     await expect(page.locator('.lock-meter')).toHaveAttribute('data-state', 'locked');
     await expect(page.locator('.lock-meter-text')).toContainText('Locked');
-    expect(await meter.evaluate((m) => (m as HTMLMeterElement).value)).toBeLessThan(1e-6);
+    expect(await reading()).toBeLessThan(1e-6);
+    expect(await filled()).toBe(0);
     await expect(page.locator('[data-eq="s41-lock"] .eqp-notes')).toContainText(
       'only α + γ changes',
     );

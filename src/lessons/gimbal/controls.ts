@@ -31,6 +31,10 @@ export const degreesText = (v: number, digits = 1): string =>
 const angleFormat = (v: number): string =>
   `${degreesText(v)} (${(v * DEG).toFixed(3).replace(/^-/, '\u2212')} rad)`;
 
+/** The meter's fill: how many steps across, and its colour in each state (as the border's). */
+const FILL_STEPS = 360;
+const FILL_COLOURS = { free: '#1f8a3b', near: '#c89100', locked: '#d55e00' } as const;
+
 /** What the lock meter reads for a distance from lock, in degrees. */
 export type LockState = 'free' | 'near' | 'locked';
 export const lockStateOf = (distance: number): LockState =>
@@ -124,21 +128,41 @@ export function createGimbalControls(
 
   const meterBox = document.createElement('div');
   meterBox.className = 'lock-meter';
-  const meterLabel = document.createElement('label');
-  meterLabel.htmlFor = 'gimbal-lock-meter';
+  const meterLabel = document.createElement('span');
+  meterLabel.id = 'gimbal-lock-meter-label';
   meterLabel.textContent = 'Distance from gimbal lock';
   const meterValue = document.createElement('span');
   meterValue.className = 'lock-meter-value';
   const meterHead = document.createElement('div');
   meterHead.className = 'control-head';
   meterHead.append(meterLabel, meterValue);
-  const meter = document.createElement('meter');
+  // Not a <meter>: a native meter's new value resizes the bar inside it, and the browser then
+  // rebuilds the page's layers on every flight step (0.3 ms, more than the rest of the meter). The
+  // fill is drawn on a canvas the size of the bar, so a new value restyles and lays out nothing;
+  // where a 2D canvas is missing, the bar's background shows it.
+  const meter = document.createElement('div');
   meter.id = 'gimbal-lock-meter';
-  meter.min = 0;
-  meter.max = 90;
-  meter.low = NEAR_BELOW;
-  meter.high = NEAR_BELOW + 0.01;
-  meter.optimum = 90;
+  meter.className = 'lock-meter-bar';
+  meter.setAttribute('role', 'meter');
+  meter.setAttribute('aria-labelledby', meterLabel.id);
+  meter.setAttribute('aria-valuemin', '0');
+  meter.setAttribute('aria-valuemax', '90');
+  const fillCanvas = document.createElement('canvas');
+  fillCanvas.width = FILL_STEPS;
+  fillCanvas.height = 1;
+  fillCanvas.setAttribute('aria-hidden', 'true');
+  const fillPen = fillCanvas.getContext('2d');
+  if (fillPen) meter.append(fillCanvas);
+  else meter.dataset.fill = 'background';
+  const drawFill = (fraction: number, state: LockState): void => {
+    if (!fillPen) {
+      meter.style.backgroundSize = `${(100 * fraction).toFixed(2)}% 100%`;
+      return;
+    }
+    fillPen.clearRect(0, 0, FILL_STEPS, 1);
+    fillPen.fillStyle = FILL_COLOURS[state];
+    fillPen.fillRect(0, 0, Math.round(fraction * FILL_STEPS), 1);
+  };
   const meterText = document.createElement('p');
   meterText.className = 'lock-meter-text';
   meterText.setAttribute('aria-live', 'polite');
@@ -176,6 +200,7 @@ export function createGimbalControls(
     markPart(meterBox, 'meter', 'Distance from gimbal lock'),
   ];
   let shownOrder = initialConvention.order;
+  let shownFill = '';
   return {
     elements,
     demoToggle,
@@ -196,9 +221,18 @@ export function createGimbalControls(
       lockToggle.set(state.beta === 90);
     },
     meter(distance, text, freedom) {
-      meter.value = distance;
-      setText(meterValue, degreesText(distance));
-      setAttr(meterBox, 'data-state', lockStateOf(distance));
+      const shown = degreesText(distance);
+      setAttr(meter, 'aria-valuenow', String(distance));
+      setAttr(meter, 'aria-valuetext', shown);
+      const state = lockStateOf(distance);
+      const fraction = Math.min(1, Math.max(0, distance / 90));
+      const fill = `${Math.round(fraction * FILL_STEPS)} ${state}`;
+      if (fill !== shownFill) {
+        shownFill = fill;
+        drawFill(fraction, state);
+      }
+      setText(meterValue, shown);
+      setAttr(meterBox, 'data-state', state);
       setText(meterText, text);
       setText(freedomValue, String(freedom.rank));
       setText(

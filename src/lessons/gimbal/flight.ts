@@ -7,7 +7,7 @@
  */
 import { fromAxisAngle, multiply, normalize, type Quat, type Vec3 } from '../../math';
 import { createButton, controlRow } from '../../ui/controls';
-import { setText } from '../../ui/text';
+import { setHidden, setText } from '../../ui/text';
 import { DEG, orderOf, type GimbalState } from './state';
 
 /** One press of a flight button: 5° about a body axis. */
@@ -68,8 +68,16 @@ export interface FlightControls {
   readonly element: HTMLElement;
   /** Shows or hides the flight buttons (quaternion mode on or off). */
   show(flying: boolean): void;
-  /** The read-back line under the buttons. */
-  readback(text: string): void;
+  /**
+   * The read-back line under the buttons: the three angles read back from q (their names as the
+   * convention has them, the values as shown), or, after a step that made the rings jump, what
+   * the jump means.
+   */
+  readback(
+    names: readonly [string, string, string],
+    values: readonly [string, string, string],
+    jump: string | null,
+  ): void;
 }
 
 /** The flight buttons (and their keys, W/S, A/D, Q/E, while one of them has focus). */
@@ -88,10 +96,31 @@ export function createFlightControls(onFly: (m: Maneuver) => void): FlightContro
     controlRow(buttons[2]!, buttons[3]!),
     controlRow(buttons[4]!, buttons[5]!),
   );
+  // The angles sit in slots of one width, so a value with more digits never wraps the line: a
+  // line that wraps moves everything under it, and that is a relayout and repaint of the column.
   const line = document.createElement('p');
   line.className = 'lesson-status gimbal-readback';
   line.setAttribute('aria-live', 'polite');
-  element.append(line);
+  line.setAttribute('aria-atomic', 'true');
+  const angles = document.createElement('span');
+  const nameSlots: HTMLElement[] = [];
+  const valueSlots: HTMLElement[] = [];
+  angles.append('Read back from q: ');
+  for (let i = 0; i < 3; i++) {
+    const name = document.createElement('span');
+    const value = document.createElement('span');
+    value.className = 'gimbal-readback-value';
+    nameSlots.push(name);
+    valueSlots.push(value);
+    angles.append(name, ' = ', value, i < 2 ? ', ' : '.');
+  }
+  const jumpText = document.createElement('span');
+  jumpText.hidden = true;
+  line.append(angles, jumpText);
+  const hint = document.createElement('p');
+  hint.className = 'lesson-status';
+  hint.textContent = `Each button turns the airplane ${FLIGHT_STEP_DEG}° about its own axis.`;
+  element.append(line, hint);
   element.addEventListener('keydown', (event) => {
     if (event.ctrlKey || event.metaKey || event.altKey) return;
     const m = (Object.keys(BODY) as Maneuver[]).find(
@@ -107,8 +136,14 @@ export function createFlightControls(onFly: (m: Maneuver) => void): FlightContro
     show(flying) {
       if (element.hidden === flying) element.hidden = !flying;
     },
-    readback(text) {
-      setText(line, text);
+    readback(names, values, jump) {
+      for (let i = 0; i < 3; i++) {
+        setText(nameSlots[i]!, names[i]!);
+        setText(valueSlots[i]!, values[i]!);
+      }
+      setHidden(angles, jump !== null);
+      setHidden(jumpText, jump === null);
+      if (jump !== null) setText(jumpText, jump);
     },
   };
 }

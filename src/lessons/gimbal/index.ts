@@ -204,8 +204,9 @@ export function mount(_host: HTMLElement, context: LessonContext): MountedLesson
     flight.show(Boolean(state.fly));
     flyToggle.set(Boolean(state.fly));
     flight.readback(
-      readback ??
-        `Read back from q: ${n1} = ${degreesText(state.alpha)}, ${n2} = ${degreesText(state.beta)}, ${n3} = ${degreesText(state.gamma)}. Each button turns the airplane ${FLIGHT_STEP_DEG}° about its own axis.`,
+      [n1, n2, n3],
+      [degreesText(state.alpha), degreesText(state.beta), degreesText(state.gamma)],
+      readback,
     );
     stage.element.dataset.modelMatrix = scene
       .modelMatrix()
