@@ -96,7 +96,7 @@ export function createFlightControls(onFly: (m: Maneuver) => void): FlightContro
     controlRow(buttons[2]!, buttons[3]!),
     controlRow(buttons[4]!, buttons[5]!),
   );
-  // The angles sit in slots of one width, so a value with more digits never wraps the line: a
+  // Each angle sits in a slot of one width, so a value with more digits never wraps the line: a
   // line that wraps moves everything under it, and that is a relayout and repaint of the column.
   const line = document.createElement('p');
   line.className = 'lesson-status gimbal-readback';
@@ -107,12 +107,14 @@ export function createFlightControls(onFly: (m: Maneuver) => void): FlightContro
   const valueSlots: HTMLElement[] = [];
   angles.append('Read back from q: ');
   for (let i = 0; i < 3; i++) {
+    const slot = document.createElement('span');
+    slot.className = 'gimbal-readback-angle';
     const name = document.createElement('span');
     const value = document.createElement('span');
-    value.className = 'gimbal-readback-value';
     nameSlots.push(name);
     valueSlots.push(value);
-    angles.append(name, ' = ', value, i < 2 ? ', ' : '.');
+    slot.append(name, ' = ', value, i < 2 ? ',' : '.');
+    angles.append(slot, i < 2 ? ' ' : '');
   }
   const jumpText = document.createElement('span');
   jumpText.hidden = true;
