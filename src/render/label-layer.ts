@@ -1,8 +1,9 @@
 /**
  * The stage's CSS labels: three.js's CSS2DRenderer, drawn again only when a label could have
  * moved. Most steps of a slider turn a model and leave every label where it was, and a full
- * `CSS2DRenderer.render` rewrites each label's transform and z-index, a string per label and
- * garbage on every frame. A label that would cross the figure's edge is moved back inside it.
+ * `CSS2DRenderer.render` rewrites each label's transform, a string per label and garbage on every
+ * frame. A label that would cross the figure's edge is moved back inside it. The draw order is
+ * this layer's own: a new z-index only where two labels overlap the wrong way round.
  */
 import * as THREE from 'three';
 import { CSS2DRenderer, type CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
@@ -109,14 +110,19 @@ interface Anchor {
   py: number;
 }
 
-/** A label on screen this frame, for the draw order. */
+/** A label on screen when the labels were last placed, for the draw order (entries reused). */
 interface Shown {
-  readonly object: THREE.Object3D;
-  readonly element: HTMLElement;
-  readonly anchor: Anchor;
-  readonly size: LabelSize | undefined;
+  object: THREE.Object3D;
+  element: HTMLElement;
+  anchor: Anchor;
   /** Squared distance from the camera. */
   depth: number;
+}
+
+/** The labels on screen, in a list whose entries are reused from frame to frame. */
+interface ShownList {
+  readonly items: Shown[];
+  length: number;
 }
 
 /** Whether a label of `size` at `anchor` crosses the edge of a `width` × `height` figure. */
@@ -146,7 +152,7 @@ function keepInside(
     readonly sizes: LabelSizes;
     readonly anchors: WeakMap<HTMLElement, Anchor>;
     readonly at: THREE.Vector3;
-    readonly shown: Shown[];
+    readonly shown: ShownList;
   },
 ): void {
   if (!object.visible) return;
@@ -170,7 +176,14 @@ function keepInside(
     anchor.py = anchor.y;
     // Not laid out yet: its size, when it comes, places it again if it needs to move.
     const size = context.sizes.get(element);
-    context.shown.push({ object, element, anchor, size, depth: 0 });
+    const shown = context.shown;
+    const entry = shown.items[shown.length];
+    if (entry) {
+      entry.object = object;
+      entry.element = element;
+      entry.anchor = anchor;
+    } else shown.items.push({ object, element, anchor, depth: 0 });
+    shown.length += 1;
     if (size) {
       const { x, y, cx, cy } = anchor;
       // A label wider than the figure keeps its left edge in view.
@@ -196,18 +209,15 @@ function keepInside(
 }
 
 /** Whether two shown labels' boxes overlap (a label not laid out yet overlaps everything). */
-function overlap(a: Shown, b: Shown): boolean {
-  if (!a.size || !b.size) return true;
-  const ax = a.anchor.px - a.anchor.cx * a.size.width;
-  const ay = a.anchor.py - a.anchor.cy * a.size.height;
-  const bx = b.anchor.px - b.anchor.cx * b.size.width;
-  const by = b.anchor.py - b.anchor.cy * b.size.height;
-  return (
-    ax < bx + b.size.width &&
-    bx < ax + a.size.width &&
-    ay < by + b.size.height &&
-    by < ay + a.size.height
-  );
+function overlap(a: Shown, b: Shown, sizes: LabelSizes): boolean {
+  const sa = sizes.get(a.element);
+  const sb = sizes.get(b.element);
+  if (!sa || !sb) return true;
+  const ax = a.anchor.px - a.anchor.cx * sa.width;
+  const ay = a.anchor.py - a.anchor.cy * sa.height;
+  const bx = b.anchor.px - b.anchor.cx * sb.width;
+  const by = b.anchor.py - b.anchor.cy * sb.height;
+  return ax < bx + sb.width && bx < ax + sa.width && ay < by + sb.height && by < ay + sa.height;
 }
 
 /** three.js's draw order: the higher renderOrder on top, then the nearer label. */
@@ -223,22 +233,30 @@ const drawsOver = (a: Shown, b: Shown): boolean =>
  * are drawn the wrong way round: a new z-index repaints every label in the layer, and as a model
  * turns its labels pass each other in depth all the time, almost never where they overlap.
  */
-function order(shown: Shown[], z: WeakMap<HTMLElement, number>): void {
+function order(shown: ShownList, z: WeakMap<HTMLElement, number>, sizes: LabelSizes): void {
+  const items = shown.items;
   let stale = false;
   for (let i = 0; !stale && i < shown.length; i++) {
-    const a = shown[i]!;
+    const a = items[i]!;
     const za = z.get(a.element);
     if (za === undefined) stale = true;
     for (let j = i + 1; !stale && j < shown.length; j++) {
-      const b = shown[j]!;
+      const b = items[j]!;
       const zb = z.get(b.element);
       if (zb === undefined) stale = true;
-      else if (overlap(a, b) && drawsOver(a, b) !== za! > zb) stale = true;
+      // Two at one depth (slerp's q₀ and q₁ when equal) may stack either way. A tie in z-index
+      // stacks by place in the page, which need not be depth: a label hidden during the last sort
+      // keeps a number that another may now have.
+      else if (
+        overlap(a, b, sizes) &&
+        ((drawsOver(a, b) && !(za! > zb)) || (drawsOver(b, a) && !(zb > za!)))
+      )
+        stale = true;
     }
   }
   if (!stale) return;
-  const sorted = shown
-    .slice()
+  const sorted = items
+    .slice(0, shown.length)
     .sort((a, b) =>
       a.object.renderOrder !== b.object.renderOrder
         ? b.object.renderOrder - a.object.renderOrder
@@ -275,11 +293,13 @@ export function createLabelLayer(
   const checked: number[] = [];
   const sizes = (options.sizes ?? observedSizes)((element) => resized(element));
   const anchors = new WeakMap<HTMLElement, Anchor>();
-  // A label whose text grew (or shrank) moves only if it is at an edge, or now crosses one.
+  // A label whose text grew (or shrank) moves only if it is at an edge, or now crosses one. It
+  // may now overlap a neighbour too: the draw order is checked again for the new size.
   const resized = (element: HTMLElement): void => {
     const anchor = anchors.get(element);
     const size = sizes.get(element);
     if (!anchor || !size) return;
+    order(context.shown, zIndex, sizes);
     if (!anchor.moved && !crosses(anchor, size, width, height)) return;
     placedLength = -1;
     options.onResize?.();
@@ -291,7 +311,7 @@ export function createLabelLayer(
     sizes,
     anchors,
     at: new THREE.Vector3(),
-    shown: [] as Shown[],
+    shown: { items: [], length: 0 } as ShownList,
   };
 
   const capture = (scene: THREE.Scene, camera: THREE.Camera, out: number[]): number => {
@@ -327,12 +347,12 @@ export function createLabelLayer(
       context.shown.length = 0;
       keepInside(scene, context);
       cameraAt.setFromMatrixPosition(camera.matrixWorld);
-      for (const label of context.shown)
-        label.depth = labelAt
-          .setFromMatrixPosition(label.object.matrixWorld)
+      const { items } = context.shown;
+      for (let i = 0; i < context.shown.length; i++)
+        items[i]!.depth = labelAt
+          .setFromMatrixPosition(items[i]!.object.matrixWorld)
           .distanceToSquared(cameraAt);
-      order(context.shown, zIndex);
-      context.shown.length = 0;
+      order(context.shown, zIndex, sizes);
       // Taken again after the render, which brought the world matrices up to date.
       placedLength = capture(scene, camera, placed);
     },

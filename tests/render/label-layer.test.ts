@@ -215,14 +215,15 @@ describe('createLabelLayer', () => {
   });
   /** Two labels, `a` in front of `b` (nearer the camera at z = 5), at screen x offsets `ax`, `bx`. */
   const pair = (ax: number, bx: number) => {
-    const { scene, camera, layer } = setup();
+    const { scene, camera, layer, size, resized, element } = setup();
     const [ea, eb] = [fakeElement(), fakeElement()];
     const [a, b] = [new CSS2DObject(ea), new CSS2DObject(eb)];
     a.position.set(ax, 0, 1);
     b.position.set(bx, 0, -1);
     scene.add(a, b);
     scene.updateMatrixWorld();
-    return { scene, camera, layer, a, b, ea, eb };
+    // `origin` is setup's own label, at the origin.
+    return { scene, camera, layer, a, b, ea, eb, size, resized, origin: element };
   };
   const z = (element: HTMLElement): number => Number(element.style.zIndex);
 
@@ -250,10 +251,65 @@ describe('createLabelLayer', () => {
     expect([z(ea), z(eb)]).toEqual(before);
   });
 
-  it('orders by renderOrder before depth, as three.js does', () => {
+  it('orders by renderOrder before depth, as three.js does, also when renderOrder changes later', () => {
     const { scene, camera, layer, b, ea, eb } = pair(0, 0.05);
+    layer.render(scene, camera);
+    expect(z(ea)).toBeGreaterThan(z(eb));
     b.renderOrder = 1;
     layer.render(scene, camera);
+    expect(z(eb)).toBeGreaterThan(z(ea));
+  });
+
+  it('does not sort again, frame after frame, two labels at one place and depth', () => {
+    const { scene, camera, layer, b, ea, eb } = pair(0, 0);
+    b.position.z = 1;
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    const writes = ea.zWrites + eb.zWrites;
+    for (const x of [0.1, 0.2, 0.3]) {
+      camera.position.x = x;
+      camera.updateMatrixWorld();
+      layer.render(scene, camera);
+    }
+    expect(ea.transforms).toBe(4);
+    expect(ea.zWrites + eb.zWrites).toBe(writes);
+  });
+
+  it('sorts again when a label hidden during the last sort comes back sharing a z-index', () => {
+    const { scene, camera, layer, a, b, ea, eb, origin } = pair(0, 0.05);
+    const ec = fakeElement();
+    const c = new CSS2DObject(ec);
+    scene.add(c);
+    // Nearest first: b (z 1), the origin's label, c (z −0.5), a (z −2), all overlapping.
+    a.position.z = -2;
+    b.position.z = 1;
+    c.position.set(0.1, 0, -0.5);
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect([z(eb), z(origin), z(ec), z(ea)]).toEqual([4, 3, 2, 1]);
+    // a hidden; c comes to the front, and the three shown are numbered again: c 3, b 2, origin 1.
+    a.visible = false;
+    c.position.z = 2;
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    expect(z(origin)).toBe(z(ea));
+    // a comes back, behind the origin's label but with its number: they are sorted again.
+    a.visible = true;
+    layer.render(scene, camera);
+    expect(z(origin)).toBeGreaterThan(z(ea));
+  });
+
+  it('checks the draw order again when a label grows into a neighbour', () => {
+    const { scene, camera, layer, a, ea, eb, size, resized } = pair(-1.2, 1.2);
+    layer.render(scene, camera);
+    a.position.z = -2;
+    scene.updateMatrixWorld();
+    layer.render(scene, camera);
+    // Apart on screen: b is nearer now, but the order stays as it was.
+    expect(z(ea)).toBeGreaterThan(z(eb));
+    // a's text grows over b: b, the nearer, must draw over it.
+    size.width = 400;
+    resized.changed(ea);
     expect(z(eb)).toBeGreaterThan(z(ea));
   });
 });
