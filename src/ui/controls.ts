@@ -3,35 +3,37 @@
  * its value and unit, a toggle button with aria-pressed, a plain button and a select.
  */
 import { displayDecimals, keyStep, parseTyped, stepBy } from './slider-model';
-import { atDeadline } from './rest';
 import { setAttr, setText } from './text';
 
 /**
- * How long a slider's input rests (a drag of it, or of a control that moves it) before its number
- * field shows the new value, in ms.
+ * How long the sliders must rest (a drag of one, or a control that moves them) before the number
+ * fields show their new values, in ms.
  */
 const FIELD_SETTLE_MS = 200;
 
 /**
- * The number fields still to be written, and when a slider last moved. Every field waits for the
- * same pause, with one timer for the page: a timer set and cleared on every step of a drag, for
- * each slider a lesson sets, cost more than the field writes it put off.
+ * The number fields still to be written. Every field waits for the same pause of all the sliders,
+ * with one timer for the page, restarted once per update however many sliders it sets: a timer
+ * per slider, cleared and set again on every step, cost more than the field writes it put off.
+ * (A timer that waits out a moving deadline instead fires on every step of a drag that is slower
+ * than the pause, which costs a task each time.)
  */
 const lateFields = new Set<() => void>();
-let lastMove = 0;
-let cancelLate: (() => void) | null = null;
+let lateTimer: ReturnType<typeof setTimeout> | undefined;
+let lateArmedAt = -Infinity;
 function writeLater(write: () => void): void {
   lateFields.add(write);
-  lastMove = performance.now();
-  cancelLate ??= atDeadline(
-    () => lastMove + FIELD_SETTLE_MS,
-    () => {
-      cancelLate = null;
-      const writes = [...lateFields];
-      lateFields.clear();
-      for (const w of writes) w();
-    },
-  );
+  const now = performance.now();
+  // Sliders set in the same update (a flight step sets three) restart the timer once.
+  if (lateTimer !== undefined && now - lateArmedAt < 5) return;
+  clearTimeout(lateTimer);
+  lateArmedAt = now;
+  lateTimer = setTimeout(() => {
+    lateTimer = undefined;
+    const writes = [...lateFields];
+    lateFields.clear();
+    for (const w of writes) w();
+  }, FIELD_SETTLE_MS);
 }
 
 let uid = 0;
@@ -72,8 +74,8 @@ export interface Slider {
   readonly input: HTMLInputElement;
   /**
    * Sets the value without calling onInput (for state coming from elsewhere). The thumb and the
-   * readout follow at once; the number field once the input rests (FIELD_SETTLE_MS), or when it
-   * is focused.
+   * readout follow at once; the number field once every slider rests (FIELD_SETTLE_MS), or when
+   * it is focused.
    */
   set(value: number): void;
   /** Renames it (a lesson's convention switch renames its angles); its value is kept. */
@@ -153,7 +155,7 @@ export function createSlider(options: SliderOptions): Slider {
     if (withField && document.activeElement !== field && field.value !== typed) field.value = typed;
   };
   // While the range itself is dragged, or another control moves it (a drag elsewhere, a run of
-  // flight steps), the field beside it catches up once the input pauses: a text field's new
+  // flight steps), the field beside it catches up once the sliders rest: a text field's new
   // value is a layout of its own on every step. The readout and the thumb follow at once.
   let fieldLater = false;
   const late = (): void => writeField(minus(plain(current)));
