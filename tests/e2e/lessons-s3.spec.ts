@@ -395,7 +395,13 @@ test.describe('lesson gimbal', () => {
     await openLesson(page, 'gimbal', { query: 'alpha=20&beta=30&gamma=40' });
     const meter = page.getByRole('meter', { name: 'Distance from gimbal lock' });
     const reading = async () => Number(await meter.getAttribute('aria-valuenow'));
-    // The share of the bar that is filled, read from the pixels of its canvas.
+    // The canvas covers the bar's inside, and the share of it filled is read from its pixels.
+    const [bar, canvas] = await Promise.all([
+      meter.evaluate((m) => [m.clientWidth, m.clientHeight]),
+      meter.locator('canvas').evaluate((c) => [c.clientWidth, c.clientHeight]),
+    ]);
+    expect(canvas).toEqual(bar);
+    expect(bar[0]).toBeGreaterThan(100);
     const filled = () =>
       meter.locator('canvas').evaluate((canvas: HTMLCanvasElement) => {
         const row = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, 1).data;
@@ -531,7 +537,9 @@ test.describe('gimbal: quaternion mode and presets', () => {
     const noseAfter = [after[0]!, after[3]!, after[6]!];
     const cos = noseBefore.reduce((s, v, i) => s + v * noseAfter[i]!, 0);
     expect(Math.acos(Math.min(1, cos)) / DEG).toBeCloseTo(15, 1);
-    await expect(page.locator('.gimbal-readback')).toContainText('The rings jumped');
+    // Shown in place of the angles (the hidden text stays in the page, so visibility is asserted).
+    await expect(page.locator('.gimbal-readback').getByText('The rings jumped')).toBeVisible();
+    await expect(page.locator('.gimbal-readback').getByText(/^Read back from q:/)).toBeHidden();
     await expect(page.locator('body')).not.toContainText('NaN');
   });
 

@@ -33,7 +33,8 @@ const angleFormat = (v: number): string =>
 
 /** The meter's fill: how many steps across, and its colour in each state (as the border's). */
 const FILL_STEPS = 360;
-const FILL_COLOURS = { free: '#1f8a3b', near: '#c89100', locked: '#d55e00' } as const;
+// Each at least 3:1 against the bar's empty part, light and dark (the border keeps #c89100).
+const FILL_COLOURS = { free: '#1f8a3b', near: '#a06f00', locked: '#d55e00' } as const;
 
 /** What the lock meter reads for a distance from lock, in degrees. */
 export type LockState = 'free' | 'near' | 'locked';
@@ -141,7 +142,6 @@ export function createGimbalControls(
   // fill is drawn on a canvas the size of the bar, so a new value restyles and lays out nothing;
   // where a 2D canvas is missing, the bar's background shows it.
   const meter = document.createElement('div');
-  meter.id = 'gimbal-lock-meter';
   meter.className = 'lock-meter-bar';
   meter.setAttribute('role', 'meter');
   meter.setAttribute('aria-labelledby', meterLabel.id);
@@ -156,6 +156,8 @@ export function createGimbalControls(
   else meter.dataset.fill = 'background';
   const drawFill = (fraction: number, state: LockState): void => {
     if (!fillPen) {
+      const colour = FILL_COLOURS[state];
+      meter.style.backgroundImage = `linear-gradient(${colour}, ${colour})`;
       meter.style.backgroundSize = `${(100 * fraction).toFixed(2)}% 100%`;
       return;
     }
@@ -222,7 +224,8 @@ export function createGimbalControls(
     },
     meter(distance, text, freedom) {
       const shown = degreesText(distance);
-      setAttr(meter, 'aria-valuenow', String(distance));
+      // As shown (0.1°): a value that changes in the last digits only would be announced anew.
+      setAttr(meter, 'aria-valuenow', String(Number(distance.toFixed(1))));
       setAttr(meter, 'aria-valuetext', shown);
       const state = lockStateOf(distance);
       const fraction = Math.min(1, Math.max(0, distance / 90));
