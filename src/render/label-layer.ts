@@ -257,11 +257,7 @@ function order(shown: ShownList, z: WeakMap<HTMLElement, number>, sizes: LabelSi
   if (!stale) return;
   const sorted = items
     .slice(0, shown.length)
-    .sort((a, b) =>
-      a.object.renderOrder !== b.object.renderOrder
-        ? b.object.renderOrder - a.object.renderOrder
-        : a.depth - b.depth,
-    );
+    .sort((a, b) => (drawsOver(a, b) ? -1 : drawsOver(b, a) ? 1 : 0));
   for (let i = 0; i < sorted.length; i++) {
     const label = sorted[i]!;
     const value = sorted.length - i;

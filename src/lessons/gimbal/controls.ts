@@ -202,7 +202,7 @@ export function createGimbalControls(
     markPart(meterBox, 'meter', 'Distance from gimbal lock'),
   ];
   let shownOrder = initialConvention.order;
-  let shownFill = '';
+  let shownFill: { steps: number; state: LockState | null } = { steps: -1, state: null };
   return {
     elements,
     demoToggle,
@@ -229,9 +229,9 @@ export function createGimbalControls(
       setAttr(meter, 'aria-valuetext', shown);
       const state = lockStateOf(distance);
       const fraction = Math.min(1, Math.max(0, distance / 90));
-      const fill = `${Math.round(fraction * FILL_STEPS)} ${state}`;
-      if (fill !== shownFill) {
-        shownFill = fill;
+      const steps = Math.round(fraction * FILL_STEPS);
+      if (steps !== shownFill.steps || state !== shownFill.state) {
+        shownFill = { steps, state };
         drawFill(fraction, state);
       }
       setText(meterValue, shown);
